@@ -1,0 +1,61 @@
+/*
+ * osf_internal.h - private to fsw/: byte decoding, binary64 decoding, numeric helpers.
+ */
+#ifndef OSF_INTERNAL_H
+#define OSF_INTERNAL_H
+
+#include "osf.h"
+
+/* Compile-time assert (C99: a negative array size is a constraint violation). */
+#define OSF_STATIC_ASSERT(cond, name) typedef char osf_static_assert_##name[(cond) ? 1 : -1]
+
+/* Little-endian field readers over a bounds-checked image (callers check length first). */
+uint32_t osf__rd_u16(const uint8_t *p);
+uint32_t osf__rd_u32(const uint8_t *p);
+uint64_t osf__rd_u64(const uint8_t *p);
+
+/** CRC-32 (IEEE 802.3, reflected, poly 0xEDB88320, init and final xor 0xFFFFFFFF). */
+uint32_t osf__crc32(const uint8_t *data, size_t len);
+
+/** True when a binary64 bit pattern is NaN or infinite. */
+bool osf__f64_is_nonfinite(uint64_t bits);
+
+/** Decode a binary64 bit pattern to the build's parameter type (finite input only). */
+osf_param osf__f64_decode(uint64_t bits);
+
+#if defined(OSF_NUMERIC_DOUBLE) || defined(OSF_NUMERIC_FLOAT)
+#include <float.h>
+#if defined(OSF_NUMERIC_DOUBLE)
+#define OSF_R(x) (x)
+#define OSF_REAL_MAX DBL_MAX
+#define OSF_KIND_RTOL 1.0e-9 /* derived-constant check; image values are binary64 */
+#else
+#define OSF_R(x) ((osf_real)(x))
+#define OSF_REAL_MAX FLT_MAX
+#define OSF_KIND_RTOL 4.0e-6 /* a few binary32 roundings of the sources */
+#endif
+/* Finite test without libm: NaN fails every comparison, Inf fails the bound. */
+#define OSF_IS_FINITE(x) ((x) == (x) && (x) <= OSF_REAL_MAX && (x) >= -OSF_REAL_MAX)
+#endif
+
+/* Eq. 9 coefficients (the paper's fit on 0 <= Z < 0.8). */
+#define OSF_J1 1.813
+#define OSF_J2 1.6522
+#define OSF_J3 0.4933
+#define OSF_J4 0.1205
+
+/*
+ * Cosine on [0, pi/2]: cos(x) = sum_k OSF_COS_Ck (x^2)^k, a minimax fit (Remez, absolute
+ * error) of degree 5 in x^2. Worst |error| against libm cos over [0, pi/2]: 2.19e-10
+ * (at x = 1.110); checked by tests/test_cos.c. The same coefficients serve every kind.
+ */
+#define OSF_COS_C0 0.99999999978065424
+#define OSF_COS_C1 (-0.49999999358475111)
+#define OSF_COS_C2 0.041666636258137886
+#define OSF_COS_C3 (-0.0013888361400710876)
+#define OSF_COS_C4 2.4760161361254592e-05
+#define OSF_COS_C5 (-2.605149521106691e-07)
+#define OSF_COS_MAX_ABS_ERR 2.2e-10
+#define OSF_HALF_PI 1.5707963267948966
+
+#endif /* OSF_INTERNAL_H */

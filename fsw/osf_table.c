@@ -1,0 +1,353 @@
+/*
+ * osf_table.c - table image validation and decode (README "Table image").
+ * Any failure leaves the caller's table zeroed (invalid) and names what failed.
+ */
+#include "osf_internal.h"
+
+/* Header byte offsets. */
+#define H_MAGIC 0u
+#define H_VERSION 4u
+#define H_UNITS 6u
+#define H_COUNT 8u
+#define H_LENGTH 12u
+#define H_STAGE 16u
+#define H_F64 32u /* 13 binary64 fields, in osf_field order OSF_FIELD_G.. */
+#define H_F64_COUNT 13u
+/* Profile byte offsets, relative to the record. */
+#define P_TEST 0u
+#define P_MEMBER OSF_NAME_LEN
+#define P_F64 (2u * OSF_NAME_LEN)
+
+OSF_STATIC_ASSERT(H_F64 + 8u * H_F64_COUNT == OSF_IMAGE_HEADER_BYTES, header_layout);
+OSF_STATIC_ASSERT(OSF_FIELD_GAMMA_MAX - OSF_FIELD_G + 1 == (int)H_F64_COUNT, header_fields);
+OSF_STATIC_ASSERT(OSF_FIELD_HN - OSF_FIELD_H + 1 == (int)OSF_IMAGE_PROFILE_F64, profile_fields);
+OSF_STATIC_ASSERT(OSF_MAX_PROFILES >= 1 && OSF_MAX_PROFILES <= 1024, max_profiles);
+OSF_STATIC_ASSERT(OSF_IMAGE_MAX_BYTES < 0x7FFFFFFFu, image_size);
+
+typedef struct {
+    osf_param lo;
+    osf_param hi;
+    bool lo_open; /* value must be > lo (else >= lo) */
+} range;
+
+/* Physical ranges of the header fields, in osf_field order from OSF_FIELD_G. */
+static const range header_range[H_F64_COUNT] = {
+    {OSF_R(OSF_LIM_G_MIN), OSF_R(OSF_LIM_G_MAX), false},
+    {OSF_R(OSF_LIM_MASS_MIN), OSF_R(OSF_LIM_MASS_MAX), false},
+    {OSF_R(1.0) / OSF_R(OSF_LIM_MASS_MAX), OSF_R(1.0) / OSF_R(OSF_LIM_MASS_MIN), false},
+    {OSF_R(0.0), OSF_R(OSF_LIM_R_M_MAX), true},     /* rm_cutoff */
+    {OSF_R(0.0), OSF_R(1.0), true},                 /* rm_ext_lo factor */
+    {OSF_R(1.0), OSF_R(100.0), false},              /* rm_ext_hi factor */
+    {OSF_R(OSF_Z_HARD_MIN), OSF_R(0.0), false},     /* z_fit_min */
+    {OSF_R(0.0), OSF_R(OSF_Z_HARD_MAX), true},      /* z_fit_max */
+    {OSF_R(OSF_LIM_V_I_MIN), OSF_R(OSF_LIM_V_I_MAX), false},
+    {OSF_R(OSF_LIM_V_I_MIN), OSF_R(OSF_LIM_V_I_MAX), false},
+    {OSF_R(OSF_LIM_RHO_MIN), OSF_R(OSF_LIM_RHO_MAX), false},
+    {OSF_R(OSF_LIM_RHO_MIN), OSF_R(OSF_LIM_RHO_MAX), false},
+    {OSF_R(0.0), OSF_R(OSF_LIM_GAMMA_MAX), false},
+};
+
+/* Physical ranges of the profile fields, in osf_field order from OSF_FIELD_H. */
+static const range profile_range[OSF_IMAGE_PROFILE_F64] = {
+    {OSF_R(OSF_LIM_H_MIN), OSF_R(OSF_LIM_H_MAX), false},
+    {OSF_R(OSF_LIM_D_REF_MIN), OSF_R(OSF_LIM_D_REF_MAX), false},
+    {OSF_R(OSF_LIM_S_MIN), OSF_R(OSF_LIM_S_MAX), false},
+    {OSF_R(OSF_LIM_N_FILL_MIN), OSF_R(OSF_LIM_N_FILL_MAX), false},
+    {OSF_R(OSF_LIM_I_MIN), OSF_R(OSF_LIM_I_MAX), false},
+    {OSF_R(OSF_LIM_C_Z_MIN), OSF_R(OSF_LIM_C_Z_MAX), false},
+    {OSF_R(0.0), OSF_R(OSF_LIM_S_FB_MAX), false},
+    {OSF_R(0.0), OSF_R(OSF_LIM_I_MAX), false},
+    {OSF_R(0.0), OSF_R(OSF_LIM_R_M_MAX), true},            /* r_m_test */
+    {OSF_R(OSF_LIM_V_I_MIN), OSF_R(OSF_LIM_V_I_MAX), false}, /* v_i_test */
+    {OSF_R(0.0), OSF_R(OSF_LIM_C_K_MAX), true},            /* c_k_test */
+    {OSF_R(0.0), OSF_R(1.0), false},                       /* cos_gamma_test */
+    {OSF_R(0.0), OSF_R(OSF_LIM_S_MAX), true},              /* sqrt_s: consistency checked */
+    {OSF_R(0.0), OSF_R(OSF_LIM_S_MAX) * OSF_R(OSF_LIM_S_MAX), true}, /* s_1p5 */
+    {OSF_R(0.0), OSF_R(OSF_LIM_C_K_MAX), true},            /* ck_prefactor */
+    {OSF_R(0.0), OSF_R(OSF_LIM_H_MAX) * OSF_R(OSF_LIM_N_FILL_MAX), true}, /* hn */
+};
+
+static void set_diag(osf_diag *diag, osf_field field, int32_t profile, uint32_t offset)
+{
+    if (diag != NULL) {
+        diag->field = field;
+        diag->profile = profile;
+        diag->offset = offset;
+    }
+}
+
+static void zero_table(osf_table *t)
+{
+    uint8_t *p = (uint8_t *)t;
+    size_t i;
+    for (i = 0u; i < sizeof(*t); i++) {
+        p[i] = 0u;
+    }
+}
+
+/* A name field: printable ASCII, NUL terminated, NUL padded. */
+static bool name_ok(const uint8_t *src, char *dst)
+{
+    bool ended = false;
+    uint32_t i;
+    for (i = 0u; i < OSF_NAME_LEN; i++) {
+        uint8_t c = src[i];
+        if (c == 0u) {
+            ended = true;
+        } else if (ended || c < 0x20u || c > 0x7Eu) {
+            return false;
+        } else {
+            /* printable byte before the terminator */
+        }
+        dst[i] = (char)c;
+    }
+    return ended;
+}
+
+/* Decode and range-check one binary64 field. */
+static osf_status field(const uint8_t *img, uint32_t off, const range *r, osf_param *out)
+{
+    uint64_t bits = osf__rd_u64(img + off);
+    osf_param v;
+    bool ok;
+    if (osf__f64_is_nonfinite(bits)) {
+        return OSF_E_FIELD_NOT_FINITE;
+    }
+    v = osf__f64_decode(bits);
+    ok = r->lo_open ? (v > r->lo) : (v >= r->lo);
+    if (!ok || !(v <= r->hi)) {
+        return OSF_E_FIELD_RANGE;
+    }
+    *out = v;
+    return OSF_OK;
+}
+
+static bool close_rel(osf_param a, osf_param b)
+{
+    osf_param d = a - b;
+    osf_param m = (b < OSF_R(0.0)) ? -b : b;
+    if (d < OSF_R(0.0)) {
+        d = -d;
+    }
+    return d <= OSF_R(OSF_KIND_RTOL) * m;
+}
+
+/* Kernel constants from the decoded fields; consistency of the precomputed ones. */
+static osf_field derive(const osf_table *t, osf_profile *p, osf_param sqrt_s, osf_param s_1p5,
+                        osf_param ck_pre, osf_param hn)
+{
+    osf_param ck_ref;
+    if (!close_rel(sqrt_s * sqrt_s, p->s)) {
+        return OSF_FIELD_SQRT_S;
+    }
+    if (!close_rel(s_1p5, p->s * sqrt_s)) {
+        return OSF_FIELD_S_1P5;
+    }
+    if (!close_rel(hn, p->h * p->n_fill)) {
+        return OSF_FIELD_HN;
+    }
+    ck_ref = (OSF_R(2.0) * sqrt_s / p->d_ref - p->s_fb * p->i_fb / p->s) * p->c_z / p->i_chute;
+    if (!close_rel(ck_pre, ck_ref)) {
+        return OSF_FIELD_CK_PREFACTOR;
+    }
+    p->k_rm = s_1p5 * t->inv_mass;
+    p->k_zc = hn * p->c_z;
+    p->k_zr = p->k_zc * p->k_rm;
+    p->k_zg = hn * t->g * p->d_ref;
+    p->k_ck = ck_pre;
+    p->k_f = OSF_R(0.5) * p->s;
+    return OSF_FIELD_NONE;
+}
+
+/* Z at the corners of the envelope: Z rises with rho and V_i, falls with cos(gamma). */
+static bool envelope_z_ok(const osf_table *t, const osf_profile *p)
+{
+    osf_param u_min = osf_cos(t->gamma_max) / (t->v_i_max * t->v_i_max);
+    osf_param u_max = OSF_R(1.0) / (t->v_i_min * t->v_i_min);
+    osf_param z_hi = p->k_zr * t->rho_max - p->k_zg * u_min;
+    osf_param z_lo = p->k_zr * t->rho_min - p->k_zg * u_max;
+    return z_lo >= OSF_R(OSF_Z_HARD_MIN) && z_hi <= OSF_R(OSF_Z_HARD_MAX);
+}
+
+static osf_status load_header(const uint8_t *img, size_t len, osf_table *t, osf_diag *diag)
+{
+    osf_param v[H_F64_COUNT];
+    uint32_t count;
+    uint32_t i;
+
+    if (len < (size_t)OSF_IMAGE_HEADER_BYTES) {
+        set_diag(diag, OSF_FIELD_NONE, -1, 0u);
+        return OSF_E_IMAGE_SHORT;
+    }
+    if (img[0] != (uint8_t)'O' || img[1] != (uint8_t)'S' || img[2] != (uint8_t)'F' ||
+        img[3] != (uint8_t)'T') {
+        set_diag(diag, OSF_FIELD_NONE, -1, H_MAGIC);
+        return OSF_E_IMAGE_MAGIC;
+    }
+    if (osf__rd_u16(img + H_VERSION) != OSF_IMAGE_VERSION) {
+        set_diag(diag, OSF_FIELD_NONE, -1, H_VERSION);
+        return OSF_E_IMAGE_VERSION;
+    }
+    count = osf__rd_u32(img + H_COUNT);
+    {
+        uint32_t declared = osf__rd_u32(img + H_LENGTH);
+        if ((size_t)declared > len) {
+            set_diag(diag, OSF_FIELD_NONE, -1, H_LENGTH);
+            return OSF_E_IMAGE_SHORT;
+        }
+        if ((size_t)declared != len || declared < OSF_IMAGE_BYTES(0u) ||
+            (declared - OSF_IMAGE_BYTES(0u)) % OSF_IMAGE_PROFILE_BYTES != 0u ||
+            (declared - OSF_IMAGE_BYTES(0u)) / OSF_IMAGE_PROFILE_BYTES != count) {
+            set_diag(diag, OSF_FIELD_NONE, -1, H_LENGTH);
+            return OSF_E_IMAGE_LENGTH;
+        }
+        if (osf__crc32(img, declared - OSF_IMAGE_CRC_BYTES) !=
+            osf__rd_u32(img + declared - OSF_IMAGE_CRC_BYTES)) {
+            set_diag(diag, OSF_FIELD_NONE, -1, declared - OSF_IMAGE_CRC_BYTES);
+            return OSF_E_IMAGE_CRC;
+        }
+    }
+    if (count == 0u || count > (uint32_t)OSF_MAX_PROFILES) {
+        set_diag(diag, OSF_FIELD_NONE, -1, H_COUNT);
+        return OSF_E_IMAGE_COUNT;
+    }
+    t->units = osf__rd_u16(img + H_UNITS);
+    if (t->units > 1u) {
+        set_diag(diag, OSF_FIELD_NONE, -1, H_UNITS);
+        return OSF_E_IMAGE_UNITS;
+    }
+    if (!name_ok(img + H_STAGE, t->stage)) {
+        set_diag(diag, OSF_FIELD_NONE, -1, H_STAGE);
+        return OSF_E_IMAGE_NAME;
+    }
+    for (i = 0u; i < H_F64_COUNT; i++) {
+        uint32_t off = H_F64 + 8u * i;
+        osf_status st = field(img, off, &header_range[i], &v[i]);
+        if (st != OSF_OK) {
+            set_diag(diag, (osf_field)((uint32_t)OSF_FIELD_G + i), -1, off);
+            return st;
+        }
+    }
+    t->count = count;
+    t->g = v[0];
+    t->mass = v[1];
+    t->inv_mass = v[2];
+    t->rm_cutoff = v[3];
+    t->rm_lo = v[4]; /* factors until the profiles give the tested range */
+    t->rm_hi = v[5];
+    t->z_fit_min = v[6];
+    t->z_fit_max = v[7];
+    t->v_i_min = v[8];
+    t->v_i_max = v[9];
+    t->rho_min = v[10];
+    t->rho_max = v[11];
+    t->gamma_max = v[12];
+    if (!close_rel(t->mass * t->inv_mass, OSF_R(1.0))) {
+        set_diag(diag, OSF_FIELD_INV_MASS, -1, H_F64 + 16u);
+        return OSF_E_FIELD_DERIVED;
+    }
+    if (!(t->v_i_min < t->v_i_max)) {
+        set_diag(diag, OSF_FIELD_V_I_MAX, -1, H_F64 + 72u);
+        return OSF_E_FIELD_RANGE;
+    }
+    if (!(t->rho_min < t->rho_max)) {
+        set_diag(diag, OSF_FIELD_RHO_MAX, -1, H_F64 + 88u);
+        return OSF_E_FIELD_RANGE;
+    }
+    return OSF_OK;
+}
+
+static osf_status load_profile(const uint8_t *rec, uint32_t rec_off, int32_t index,
+                               osf_table *t, osf_diag *diag)
+{
+    osf_profile *p = &t->profile[index];
+    osf_param v[OSF_IMAGE_PROFILE_F64];
+    osf_field bad;
+    uint32_t i;
+
+    if (!name_ok(rec + P_TEST, p->test)) {
+        set_diag(diag, OSF_FIELD_NONE, index, rec_off + P_TEST);
+        return OSF_E_IMAGE_NAME;
+    }
+    if (!name_ok(rec + P_MEMBER, p->member)) {
+        set_diag(diag, OSF_FIELD_NONE, index, rec_off + P_MEMBER);
+        return OSF_E_IMAGE_NAME;
+    }
+    for (i = 0u; i < OSF_IMAGE_PROFILE_F64; i++) {
+        uint32_t off = P_F64 + 8u * i;
+        osf_status st = field(rec, off, &profile_range[i], &v[i]);
+        if (st != OSF_OK) {
+            set_diag(diag, (osf_field)((uint32_t)OSF_FIELD_H + i), index, rec_off + off);
+            return st;
+        }
+    }
+    p->h = v[0];
+    p->d_ref = v[1];
+    p->s = v[2];
+    p->n_fill = v[3];
+    p->i_chute = v[4];
+    p->c_z = v[5];
+    p->s_fb = v[6];
+    p->i_fb = v[7];
+    p->r_m_test = v[8];
+    p->v_i_test = v[9];
+    p->c_k_test = v[10];
+    p->cos_gamma_test = v[11];
+    bad = derive(t, p, v[12], v[13], v[14], v[15]);
+    if (bad != OSF_FIELD_NONE) {
+        set_diag(diag, bad, index,
+                 rec_off + P_F64 + 8u * (uint32_t)((uint32_t)bad - (uint32_t)OSF_FIELD_H));
+        return OSF_E_FIELD_DERIVED;
+    }
+    if (!envelope_z_ok(t, p)) {
+        set_diag(diag, OSF_FIELD_NONE, index, rec_off);
+        return OSF_E_ENVELOPE_Z;
+    }
+    return OSF_OK;
+}
+
+osf_status osf_table_load(const uint8_t *image, size_t image_len, osf_table *table,
+                          osf_diag *diag)
+{
+    osf_status st;
+    osf_param lo_factor;
+    osf_param hi_factor;
+    osf_param rm_min;
+    osf_param rm_max;
+    int32_t i;
+
+    set_diag(diag, OSF_FIELD_NONE, -1, 0u);
+    if (table == NULL) {
+        return OSF_E_NULL;
+    }
+    zero_table(table);
+    if (image == NULL) {
+        return OSF_E_NULL;
+    }
+    st = load_header(image, image_len, table, diag);
+    if (st != OSF_OK) {
+        zero_table(table);
+        return st;
+    }
+    lo_factor = table->rm_lo;
+    hi_factor = table->rm_hi;
+    for (i = 0; i < (int32_t)table->count; i++) {
+        uint32_t off = OSF_IMAGE_HEADER_BYTES + (uint32_t)i * OSF_IMAGE_PROFILE_BYTES;
+        st = load_profile(image + off, off, i, table, diag);
+        if (st != OSF_OK) {
+            zero_table(table);
+            return st;
+        }
+    }
+    rm_min = table->profile[0].r_m_test;
+    rm_max = rm_min;
+    for (i = 1; i < (int32_t)table->count; i++) {
+        osf_param r = table->profile[i].r_m_test;
+        rm_min = (r < rm_min) ? r : rm_min;
+        rm_max = (r > rm_max) ? r : rm_max;
+    }
+    table->rm_lo = lo_factor * rm_min;
+    table->rm_hi = hi_factor * rm_max;
+    table->magic_ok = OSF_TABLE_VALID;
+    return OSF_OK;
+}

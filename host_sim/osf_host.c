@@ -1,0 +1,382 @@
+/*
+ * osf_host.c - ground equations, image encoder, CSV reader, atomic output.
+ */
+#include "osf_host.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* ---------------------------------------------------------------- equations */
+
+double osfh_j(double z)
+{
+    if (z < 0.0) {
+        return 1.0 - 1.813 * z;
+    }
+    return 1.0 - 1.813 * z + 1.6522 * z * z - 0.4933 * z * z * z - 0.1205 * z * z * z * z;
+}
+
+double osfh_z(double hn, double c_z, double r_m, double g, double d_ref, double v_i,
+              double cos_gamma)
+{
+    return hn * (c_z * r_m - g * d_ref * cos_gamma / (v_i * v_i));
+}
+
+double osfh_p(double s, double d_ref, double s_fb, double i_fb, double i_chute)
+{
+    return (2.0 * sqrt(s) / d_ref - s_fb * i_fb / s) / i_chute;
+}
+
+osfh_recon osfh_reconstruct(const osfh_drop *d, double g)
+{
+    osfh_recon r;
+    double p = osfh_p(d->s, d->d_ref, d->s_fb, d->i_fb, d->i_chute);
+    double hn = d->h * d->n_fill;
+    double b = 1.813 * hn;
+    double gg = g * d->d_ref * d->cos_gamma / (d->v_i * d->v_i);
+    double qa = p * b * d->r_m;
+    double qb = -p * (1.0 + b * gg);
+    double qc = d->c_k;
+    memset(&r, 0, sizeof(r));
+    r.disc = qb * qb - 4.0 * qa * qc;
+    if (!(r.disc >= 0.0) || !(p > 0.0)) {
+        return r;
+    }
+    if (qa == 0.0) {
+        r.c_z = -qc / qb;
+    } else {
+        /* stable form: q = (-B + sqrt(disc)) / 2 > 0; smaller root = C / q */
+        double q = 0.5 * (-qb + sqrt(r.disc));
+        r.c_z = qc / q;
+    }
+    r.z = osfh_z(hn, r.c_z, d->r_m, g, d->d_ref, d->v_i, d->cos_gamma);
+    r.c_k_model = p * r.c_z * osfh_j(r.z);
+    r.deviation = r.c_k_model / d->c_k - 1.0;
+    r.ok = 1;
+    return r;
+}
+
+/* ---------------------------------------------------------------- image */
+
+void osfh_table_defaults(osfh_table *t)
+{
+    memset(t, 0, sizeof(*t));
+    t->g = OSFH_G_SI;
+    t->rm_cutoff = 0.1;
+    t->rm_ext_lo = 0.5;
+    t->rm_ext_hi = 2.0;
+    t->z_fit_min = -0.1;
+    t->z_fit_max = 0.8;
+    t->v_i_min = OSF_LIM_V_I_MIN;
+    t->v_i_max = OSF_LIM_V_I_MAX;
+    t->rho_min = OSF_LIM_RHO_MIN;
+    t->rho_max = OSF_LIM_RHO_MAX;
+    t->gamma_max = OSF_LIM_GAMMA_MAX;
+}
+
+static void put_u16(uint8_t *p, unsigned v)
+{
+    p[0] = (uint8_t)(v & 0xFFu);
+    p[1] = (uint8_t)((v >> 8) & 0xFFu);
+}
+
+static void put_u32(uint8_t *p, uint32_t v)
+{
+    put_u16(p, v & 0xFFFFu);
+    put_u16(p + 2, v >> 16);
+}
+
+static void put_f64(uint8_t *p, double d)
+{
+    uint64_t u;
+    memcpy(&u, &d, sizeof(u));
+    put_u32(p, (uint32_t)(u & 0xFFFFFFFFu));
+    put_u32(p + 4, (uint32_t)(u >> 32));
+}
+
+static void put_name(uint8_t *p, const char *s)
+{
+    size_t n = strlen(s);
+    memset(p, 0, OSF_NAME_LEN);
+    memcpy(p, s, n < OSF_NAME_LEN - 1 ? n : OSF_NAME_LEN - 1);
+}
+
+static uint32_t crc32_ref(const uint8_t *d, size_t n)
+{
+    uint32_t crc = 0xFFFFFFFFu;
+    for (size_t i = 0; i < n; i++) {
+        crc ^= d[i];
+        for (int k = 0; k < 8; k++) {
+            crc = (crc & 1u) ? (crc >> 1) ^ 0xEDB88320u : crc >> 1;
+        }
+    }
+    return ~crc;
+}
+
+size_t osfh_image_encode(const osfh_table *t, uint8_t *buf, size_t cap)
+{
+    size_t len = OSF_IMAGE_BYTES((size_t)t->count);
+    uint8_t *q;
+    if (t->count > OSF_MAX_PROFILES || cap < len) {
+        return 0;
+    }
+    memset(buf, 0, len);
+    memcpy(buf, OSF_IMAGE_MAGIC, 4);
+    put_u16(buf + 4, OSF_IMAGE_VERSION);
+    put_u16(buf + 6, t->units);
+    put_u32(buf + 8, t->count);
+    put_u32(buf + 12, (uint32_t)len);
+    put_name(buf + 16, t->stage);
+    {
+        const double h[13] = {t->g,         t->mass,      1.0 / t->mass, t->rm_cutoff,
+                              t->rm_ext_lo, t->rm_ext_hi, t->z_fit_min,  t->z_fit_max,
+                              t->v_i_min,   t->v_i_max,   t->rho_min,    t->rho_max,
+                              t->gamma_max};
+        for (int i = 0; i < 13; i++) {
+            put_f64(buf + 32 + 8 * i, h[i]);
+        }
+    }
+    q = buf + OSF_IMAGE_HEADER_BYTES;
+    for (unsigned k = 0; k < t->count; k++, q += OSF_IMAGE_PROFILE_BYTES) {
+        const osfh_profile *p = &t->p[k];
+        double sq = sqrt(p->s);
+        const double f[OSF_IMAGE_PROFILE_F64] = {
+            p->h,        p->d_ref,    p->s,        p->n_fill,     p->i_chute,
+            p->c_z,      p->s_fb,     p->i_fb,     p->r_m_test,   p->v_i_test,
+            p->c_k_test, p->cos_gamma_test, sq,    p->s * sq,
+            osfh_p(p->s, p->d_ref, p->s_fb, p->i_fb, p->i_chute) * p->c_z, p->h * p->n_fill};
+        put_name(q, p->test);
+        put_name(q + OSF_NAME_LEN, p->member);
+        for (unsigned i = 0; i < OSF_IMAGE_PROFILE_F64; i++) {
+            put_f64(q + 2 * OSF_NAME_LEN + 8 * i, f[i]);
+        }
+    }
+    put_u32(buf + len - 4, crc32_ref(buf, len - 4));
+    return len;
+}
+
+int osfh_write_c_source(FILE *f, const char *sym, const uint8_t *img, size_t len)
+{
+    fprintf(f, "/* Generated by osf-tablegen: an OSFT table image (README \"Table image\"). */\n");
+    fprintf(f, "#include <stddef.h>\n#include <stdint.h>\n\n");
+    fprintf(f, "const uint8_t %s[%zu] = {", sym, len);
+    for (size_t i = 0; i < len; i++) {
+        fprintf(f, "%s0x%02x%s", (i % 12) ? " " : "\n    ", img[i], (i + 1 < len) ? "," : "");
+    }
+    fprintf(f, "\n};\nconst size_t %s_len = %zu;\n", sym, len);
+    return ferror(f) ? -1 : 0;
+}
+
+/* ---------------------------------------------------------------- files */
+
+uint8_t *osfh_read_file(const char *path, size_t max, size_t *len, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "rb");
+    uint8_t *buf;
+    size_t n;
+    if (f == NULL) {
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return NULL;
+    }
+    buf = malloc(max + 1);
+    if (buf == NULL) {
+        fclose(f);
+        snprintf(err, errlen, "%s: out of memory", path);
+        return NULL;
+    }
+    n = fread(buf, 1, max + 1, f);
+    if (ferror(f)) {
+        snprintf(err, errlen, "%s: read error: %s", path, strerror(errno));
+        fclose(f);
+        free(buf);
+        return NULL;
+    }
+    fclose(f);
+    if (n > max) {
+        snprintf(err, errlen, "%s: larger than %zu bytes", path, max);
+        free(buf);
+        return NULL;
+    }
+    *len = n;
+    return buf;
+}
+
+int osfh_out_open(osfh_out *o, const char *path, char *err, size_t errlen)
+{
+    int n1 = snprintf(o->path, sizeof(o->path), "%s", path);
+    int n2 = snprintf(o->tmp, sizeof(o->tmp), "%s.tmp.%ld", path, (long)getpid());
+    o->f = NULL;
+    if (n1 < 0 || n2 < 0 || (size_t)n2 >= sizeof(o->tmp)) {
+        snprintf(err, errlen, "%s: path too long", path);
+        return -1;
+    }
+    o->f = fopen(o->tmp, "wb");
+    if (o->f == NULL) {
+        snprintf(err, errlen, "%s: cannot create: %s", o->tmp, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+int osfh_out_commit(osfh_out *o, char *err, size_t errlen)
+{
+    int bad = (fflush(o->f) != 0) || ferror(o->f) || (fsync(fileno(o->f)) != 0);
+    if (fclose(o->f) != 0) {
+        bad = 1;
+    }
+    o->f = NULL;
+    if (bad) {
+        snprintf(err, errlen, "%s: write failed: %s", o->path, strerror(errno));
+        remove(o->tmp);
+        return -1;
+    }
+    if (rename(o->tmp, o->path) != 0) {
+        snprintf(err, errlen, "%s: cannot rename into place: %s", o->path, strerror(errno));
+        remove(o->tmp);
+        return -1;
+    }
+    return 0;
+}
+
+void osfh_out_abort(osfh_out *o)
+{
+    if (o->f != NULL) {
+        fclose(o->f);
+        o->f = NULL;
+        remove(o->tmp);
+    }
+}
+
+/* ---------------------------------------------------------------- CSV */
+
+int osfh_csv_open(osfh_csv *c, const char *path, char *err, size_t errlen)
+{
+    memset(c, 0, sizeof(*c));
+    c->name = path;
+    c->f = fopen(path, "r");
+    if (c->f == NULL) {
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+void osfh_csv_close(osfh_csv *c)
+{
+    if (c->f != NULL) {
+        fclose(c->f);
+        c->f = NULL;
+    }
+}
+
+static char *trim(char *s, int *lead)
+{
+    char *e;
+    *lead = 0;
+    while (*s == ' ' || *s == '\t') {
+        s++;
+        (*lead)++;
+    }
+    e = s + strlen(s);
+    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) {
+        *--e = '\0';
+    }
+    return s;
+}
+
+int osfh_csv_next(osfh_csv *c, char *err, size_t errlen)
+{
+    for (;;) {
+        size_t n;
+        char *p;
+        int col = 1;
+        if (fgets(c->buf, sizeof(c->buf), c->f) == NULL) {
+            if (ferror(c->f)) {
+                snprintf(err, errlen, "%s:%d: read error", c->name, c->line + 1);
+                return -1;
+            }
+            return 0;
+        }
+        c->line++;
+        n = strlen(c->buf);
+        if (n == sizeof(c->buf) - 1 && c->buf[n - 1] != '\n' && !feof(c->f)) {
+            snprintf(err, errlen, "%s:%d:1: line longer than %d characters", c->name, c->line,
+                     OSFH_CSV_MAX_LINE - 2);
+            return -1;
+        }
+        if (memchr(c->buf, '\0', n) != NULL && strlen(c->buf) != n) {
+            snprintf(err, errlen, "%s:%d:1: NUL byte in line", c->name, c->line);
+            return -1;
+        }
+        if (n > 0 && c->buf[n - 1] == '\n') {
+            c->buf[--n] = '\0';
+        }
+        if (n > 0 && c->buf[n - 1] == '\r') {
+            c->buf[--n] = '\0';
+        }
+        {
+            int lead;
+            char *t = trim(c->buf, &lead);
+            if (*t == '\0' || *t == '#') {
+                continue; /* blank or comment line */
+            }
+        }
+        c->ncols = 0;
+        p = c->buf;
+        for (;;) {
+            char *comma = strchr(p, ',');
+            int lead;
+            if (c->ncols == OSFH_CSV_MAX_COLS) {
+                snprintf(err, errlen, "%s:%d:%d: more than %d cells", c->name, c->line, col,
+                         OSFH_CSV_MAX_COLS);
+                return -1;
+            }
+            if (comma != NULL) {
+                *comma = '\0';
+            }
+            c->cell[c->ncols] = trim(p, &lead);
+            c->col[c->ncols] = col + lead;
+            if (strchr(c->cell[c->ncols], '"') != NULL) {
+                snprintf(err, errlen, "%s:%d:%d: quoted cells are not supported", c->name,
+                         c->line, col + lead);
+                return -1;
+            }
+            c->ncols++;
+            if (comma == NULL) {
+                break;
+            }
+            col += (int)(comma - p) + 1;
+            p = comma + 1;
+        }
+        return 1;
+    }
+}
+
+int osfh_csv_find(const osfh_csv *c, const char *name)
+{
+    for (int i = 0; i < c->ncols; i++) {
+        if (strcmp(c->cell[i], name) == 0) {
+            return i;
+        }
+    }
+    return -1;
+}
+
+int osfh_parse_double(const char *s, double *out)
+{
+    char *end;
+    double v;
+    if (*s == '\0') {
+        return -1;
+    }
+    errno = 0;
+    v = strtod(s, &end);
+    if (*end != '\0' || errno == ERANGE || !isfinite(v)) {
+        return -1;
+    }
+    *out = v;
+    return 0;
+}

@@ -1,0 +1,25 @@
+/*
+ * osf_kind.h - host-side conversions between double (CLI, files) and the build's
+ * quantity types. The fixed kind's conversions live with its Q formats.
+ */
+#ifndef OSF_KIND_H
+#define OSF_KIND_H
+
+#include "osf.h"
+
+#if defined(OSF_NUMERIC_DOUBLE) || defined(OSF_NUMERIC_FLOAT)
+static inline osf_speed osfh_speed(double v) { return (osf_speed)v; }
+static inline osf_density osfh_density(double v) { return (osf_density)v; }
+static inline osf_angle osfh_angle(double v) { return (osf_angle)v; }
+static inline osf_ratio osfh_ratio(double v) { return (osf_ratio)v; }
+static inline double osfh_d_ratio(osf_ratio v) { return (double)v; }
+static inline double osfh_d_force(osf_force v) { return (double)v; }
+static inline double osfh_d_param(osf_param v) { return (double)v; }
+static inline double osfh_d_speed(osf_speed v) { return (double)v; }
+static inline double osfh_d_density(osf_density v) { return (double)v; }
+static inline double osfh_d_angle(osf_angle v) { return (double)v; }
+#else
+#include "osf_kind_fixed.h"
+#endif
+
+#endif /* OSF_KIND_H */
