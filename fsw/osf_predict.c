@@ -112,7 +112,8 @@ static osf_status check_call(const osf_table *t, const osf_input *in)
     if (t == NULL || in == NULL) {
         return OSF_E_NULL;
     }
-    if (t->magic_ok != OSF_TABLE_VALID) {
+    /* a table written past osf_table_load (or never loaded) is refused, not trusted */
+    if (t->magic_ok != OSF_TABLE_VALID || t->count == 0u || t->count > (uint32_t)OSF_MAX_PROFILES) {
         return OSF_E_TABLE_INVALID;
     }
     return check_input(t, in);

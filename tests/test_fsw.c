@@ -355,6 +355,11 @@ static void test_null_args(const uint8_t *img, size_t len)
     OSF_CHECK(osf_profile_at(&tab, 0, &in, osfh_ratio(0.05), &pr) == OSF_E_TABLE_INVALID,
               "profile_at unloaded");
     OSF_CHECK(load(img, len), "reload");
+    tab.count = OSF_MAX_PROFILES + 1u; /* a table overwritten after load */
+    OSF_CHECK(osf_predict(&tab, &in, &res) == OSF_E_TABLE_INVALID, "count above max refused");
+    tab.count = 0u;
+    OSF_CHECK(osf_predict(&tab, &in, &res) == OSF_E_TABLE_INVALID, "count 0 refused");
+    OSF_CHECK(load(img, len), "reload");
     OSF_CHECK(osf_profile_at(&tab, tab.count, &in, osfh_ratio(0.05), &pr) == OSF_E_INDEX,
               "profile_at index == count");
     OSF_CHECK(strcmp(osf_status_name(OSF_E_RHO_RANGE), "OSF_E_RHO_RANGE") == 0, "status name");
