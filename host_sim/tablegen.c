@@ -166,6 +166,20 @@ static int parse_args(int argc, char **argv, options *o)
     if (o->mass_per_member == 0.0 && (o->total_mass <= 0.0 || o->members <= 0))
         return fail("--total-mass needs --members N (and a positive mass)"), -1;
     if (o->mass_per_member < 0.0) return fail("--mass-per-member must be positive"), -1;
+    if (o->c_symbol != NULL) {
+        const char *q = o->c_symbol;
+        int ok = (*q == '_' || (*q >= 'A' && *q <= 'Z') || (*q >= 'a' && *q <= 'z')) &&
+                 strlen(q) < 60;
+        for (; ok && *q; q++) {
+            ok = *q == '_' || (*q >= 'A' && *q <= 'Z') || (*q >= 'a' && *q <= 'z') ||
+                 (*q >= '0' && *q <= '9');
+        }
+        if (!ok) {
+            fprintf(stderr, "osf-tablegen: --c-symbol: '%s' is not a C identifier of at most 59 "
+                    "characters\n", o->c_symbol);
+            return -1;
+        }
+    }
     if (o->table == NULL && o->c_source == NULL && o->report == NULL && o->quiet)
         return fail("nothing to do: give --table, --c-source or --report"), -1;
     return 0;

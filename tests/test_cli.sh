@@ -75,6 +75,9 @@ check "tablegen: no mass given -> exit 2" "[ $rc -eq 2 ] && grep -q 'mass' '$tmp
 tg --drops $data/mains_pcdtv.csv $MAINS --v-i-range 20,1000 --quiet --table "$tmp/x.osft" 2> "$tmp/err"; rc=$?
 check "tablegen: envelope reaching Z < -2 refused by the flight validator" "[ $rc -eq 2 ] && grep -q 'OSF_E_ENVELOPE_Z' '$tmp/err' && [ ! -e '$tmp/x.osft' ]"
 
+tg --drops $data/mains_pcdtv.csv $MAINS --quiet --c-source "$tmp/bad.c" --c-symbol 9lives 2> "$tmp/err"; rc=$?
+check "tablegen: --c-symbol must be a C identifier" "[ $rc -eq 2 ] && grep -q \"'9lives' is not a C identifier\" '$tmp/err' && [ ! -e '$tmp/bad.c' ]"
+
 # --- C source form carries the same bytes
 tg --drops $data/mains_pcdtv.csv $MAINS --quiet --table "$tmp/m.osft" --c-source "$tmp/m.c" --c-symbol my_tab
 check "C source declares the symbol and length" "grep -q 'const uint8_t my_tab\\[2540\\]' '$tmp/m.c' && grep -q 'const size_t my_tab_len = 2540;' '$tmp/m.c'"
