@@ -23,6 +23,18 @@ bool osf__f64_is_nonfinite(uint64_t bits);
 /** Decode a binary64 bit pattern to the build's parameter type (finite input only). */
 osf_param osf__f64_decode(uint64_t bits);
 
+/*
+ * Kind-specific part of osf_table_load: decode, range-check and derive the header's 13 and
+ * a profile's 16 binary64 fields starting at f64 (hdr_f64: the header's, for the wide
+ * derivations of the fixed kind); *bad names the failing field
+ * (OSF_FIELD_NONE for OSF_E_ENVELOPE_Z). osf_table.c (double, float), osf_table_fixed.c.
+ */
+osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *bad);
+osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
+                                    const osf_table *t, osf_profile *p, osf_field *bad);
+/** After every profile: rm_lo / rm_hi = header factors x lowest / highest tested R_m. */
+void osf__load_rm_range(const uint8_t *f64, osf_table *t);
+
 #if defined(OSF_NUMERIC_DOUBLE) || defined(OSF_NUMERIC_FLOAT)
 #include <float.h>
 #if defined(OSF_NUMERIC_DOUBLE)

@@ -24,6 +24,50 @@ OSF_STATIC_ASSERT(OSF_FIELD_HN - OSF_FIELD_H + 1 == (int)OSF_IMAGE_PROFILE_F64, 
 OSF_STATIC_ASSERT(OSF_MAX_PROFILES >= 1 && OSF_MAX_PROFILES <= 1024, max_profiles);
 OSF_STATIC_ASSERT(OSF_IMAGE_MAX_BYTES < 0x7FFFFFFFu, image_size);
 
+static void set_diag(osf_diag *diag, osf_field field, int32_t profile, uint32_t offset)
+{
+    if (diag != NULL) {
+        diag->field = field;
+        diag->profile = profile;
+        diag->offset = offset;
+    }
+}
+
+static void zero_table(osf_table *t)
+{
+    uint8_t *p = (uint8_t *)t;
+    size_t i;
+    for (i = 0u; i < sizeof(*t); i++) {
+        p[i] = 0u;
+    }
+}
+
+/* A name field: printable ASCII, NUL terminated, NUL padded. */
+static bool name_ok(const uint8_t *src, char *dst)
+{
+    bool ended = false;
+    uint32_t i;
+    for (i = 0u; i < OSF_NAME_LEN; i++) {
+        uint8_t c = src[i];
+        if (c == 0u) {
+            ended = true;
+        } else if (ended || c < 0x20u || c > 0x7Eu) {
+            return false;
+        } else {
+            /* printable byte before the terminator */
+        }
+        dst[i] = (char)c;
+    }
+    return ended;
+}
+
+/* ---------------------------------------------------------------------------------
+ * Kind-specific part (double, float): decode and range-check the binary64 fields, derive
+ * the kernel constants. The fixed kind's versions are in osf_table_fixed.c, with its
+ * limits from the range table of osf_fixed.h.
+ * ------------------------------------------------------------------------------- */
+#if !defined(OSF_NUMERIC_FIXED)
+
 typedef struct {
     osf_param lo;
     osf_param hi;
@@ -66,43 +110,6 @@ static const range profile_range[OSF_IMAGE_PROFILE_F64] = {
     {OSF_R(0.0), OSF_R(OSF_LIM_C_K_MAX), true},            /* ck_prefactor */
     {OSF_R(0.0), OSF_R(OSF_LIM_H_MAX) * OSF_R(OSF_LIM_N_FILL_MAX), true}, /* hn */
 };
-
-static void set_diag(osf_diag *diag, osf_field field, int32_t profile, uint32_t offset)
-{
-    if (diag != NULL) {
-        diag->field = field;
-        diag->profile = profile;
-        diag->offset = offset;
-    }
-}
-
-static void zero_table(osf_table *t)
-{
-    uint8_t *p = (uint8_t *)t;
-    size_t i;
-    for (i = 0u; i < sizeof(*t); i++) {
-        p[i] = 0u;
-    }
-}
-
-/* A name field: printable ASCII, NUL terminated, NUL padded. */
-static bool name_ok(const uint8_t *src, char *dst)
-{
-    bool ended = false;
-    uint32_t i;
-    for (i = 0u; i < OSF_NAME_LEN; i++) {
-        uint8_t c = src[i];
-        if (c == 0u) {
-            ended = true;
-        } else if (ended || c < 0x20u || c > 0x7Eu) {
-            return false;
-        } else {
-            /* printable byte before the terminator */
-        }
-        dst[i] = (char)c;
-    }
-    return ended;
-}
 
 /* Decode and range-check one binary64 field. */
 static osf_status field(const uint8_t *img, uint32_t off, const range *r, osf_param *out)
@@ -169,11 +176,106 @@ static bool envelope_z_ok(const osf_table *t, const osf_profile *p)
     return z_lo >= OSF_R(OSF_Z_HARD_MIN) && z_hi <= OSF_R(OSF_Z_HARD_MAX);
 }
 
-static osf_status load_header(const uint8_t *img, size_t len, osf_table *t, osf_diag *diag)
+osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *bad)
 {
     osf_param v[H_F64_COUNT];
-    uint32_t count;
     uint32_t i;
+
+    for (i = 0u; i < H_F64_COUNT; i++) {
+        osf_status st = field(f64, 8u * i, &header_range[i], &v[i]);
+        if (st != OSF_OK) {
+            *bad = (osf_field)((uint32_t)OSF_FIELD_G + i);
+            return st;
+        }
+    }
+    t->g = v[0];
+    t->mass = v[1];
+    t->inv_mass = v[2];
+    t->rm_cutoff = v[3];
+    t->rm_lo = v[4]; /* factors until the profiles give the tested range */
+    t->rm_hi = v[5];
+    t->z_fit_min = v[6];
+    t->z_fit_max = v[7];
+    t->v_i_min = v[8];
+    t->v_i_max = v[9];
+    t->rho_min = v[10];
+    t->rho_max = v[11];
+    t->gamma_max = v[12];
+    if (!close_rel(t->mass * t->inv_mass, OSF_R(1.0))) {
+        *bad = OSF_FIELD_INV_MASS;
+        return OSF_E_FIELD_DERIVED;
+    }
+    if (!(t->v_i_min < t->v_i_max)) {
+        *bad = OSF_FIELD_V_I_MAX;
+        return OSF_E_FIELD_RANGE;
+    }
+    if (!(t->rho_min < t->rho_max)) {
+        *bad = OSF_FIELD_RHO_MAX;
+        return OSF_E_FIELD_RANGE;
+    }
+    return OSF_OK;
+}
+
+osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
+                                    const osf_table *t, osf_profile *p, osf_field *bad)
+{
+    osf_param v[OSF_IMAGE_PROFILE_F64];
+    uint32_t i;
+
+    (void)hdr_f64; /* double/float: t holds the header in the kind's own type */
+    for (i = 0u; i < OSF_IMAGE_PROFILE_F64; i++) {
+        osf_status st = field(f64, 8u * i, &profile_range[i], &v[i]);
+        if (st != OSF_OK) {
+            *bad = (osf_field)((uint32_t)OSF_FIELD_H + i);
+            return st;
+        }
+    }
+    p->h = v[0];
+    p->d_ref = v[1];
+    p->s = v[2];
+    p->n_fill = v[3];
+    p->i_chute = v[4];
+    p->c_z = v[5];
+    p->s_fb = v[6];
+    p->i_fb = v[7];
+    p->r_m_test = v[8];
+    p->v_i_test = v[9];
+    p->c_k_test = v[10];
+    p->cos_gamma_test = v[11];
+    *bad = derive(t, p, v[12], v[13], v[14], v[15]);
+    if (*bad != OSF_FIELD_NONE) {
+        return OSF_E_FIELD_DERIVED;
+    }
+    if (!envelope_z_ok(t, p)) {
+        return OSF_E_ENVELOPE_Z; /* *bad stays OSF_FIELD_NONE */
+    }
+    return OSF_OK;
+}
+
+void osf__load_rm_range(const uint8_t *f64, osf_table *t)
+{
+    osf_param lo_factor = t->rm_lo; /* the header hook left the factors here */
+    osf_param hi_factor = t->rm_hi;
+    osf_param rm_min;
+    osf_param rm_max;
+    uint32_t i;
+    (void)f64;
+    rm_min = t->profile[0].r_m_test;
+    rm_max = rm_min;
+    for (i = 1u; i < t->count; i++) {
+        osf_param r = t->profile[i].r_m_test;
+        rm_min = (r < rm_min) ? r : rm_min;
+        rm_max = (r > rm_max) ? r : rm_max;
+    }
+    t->rm_lo = lo_factor * rm_min;
+    t->rm_hi = hi_factor * rm_max;
+}
+
+#endif /* !OSF_NUMERIC_FIXED */
+
+static osf_status load_header(const uint8_t *img, size_t len, osf_table *t, osf_diag *diag)
+{
+    uint32_t count;
 
     if (len < (size_t)OSF_IMAGE_HEADER_BYTES) {
         set_diag(diag, OSF_FIELD_NONE, -1, 0u);
@@ -220,50 +322,23 @@ static osf_status load_header(const uint8_t *img, size_t len, osf_table *t, osf_
         set_diag(diag, OSF_FIELD_NONE, -1, H_STAGE);
         return OSF_E_IMAGE_NAME;
     }
-    for (i = 0u; i < H_F64_COUNT; i++) {
-        uint32_t off = H_F64 + 8u * i;
-        osf_status st = field(img, off, &header_range[i], &v[i]);
+    t->count = count;
+    {
+        osf_field bad = OSF_FIELD_NONE;
+        osf_status st = osf__load_header_fields(img + H_F64, t, &bad);
         if (st != OSF_OK) {
-            set_diag(diag, (osf_field)((uint32_t)OSF_FIELD_G + i), -1, off);
+            set_diag(diag, bad, -1, H_F64 + 8u * ((uint32_t)bad - (uint32_t)OSF_FIELD_G));
             return st;
         }
-    }
-    t->count = count;
-    t->g = v[0];
-    t->mass = v[1];
-    t->inv_mass = v[2];
-    t->rm_cutoff = v[3];
-    t->rm_lo = v[4]; /* factors until the profiles give the tested range */
-    t->rm_hi = v[5];
-    t->z_fit_min = v[6];
-    t->z_fit_max = v[7];
-    t->v_i_min = v[8];
-    t->v_i_max = v[9];
-    t->rho_min = v[10];
-    t->rho_max = v[11];
-    t->gamma_max = v[12];
-    if (!close_rel(t->mass * t->inv_mass, OSF_R(1.0))) {
-        set_diag(diag, OSF_FIELD_INV_MASS, -1, H_F64 + 16u);
-        return OSF_E_FIELD_DERIVED;
-    }
-    if (!(t->v_i_min < t->v_i_max)) {
-        set_diag(diag, OSF_FIELD_V_I_MAX, -1, H_F64 + 72u);
-        return OSF_E_FIELD_RANGE;
-    }
-    if (!(t->rho_min < t->rho_max)) {
-        set_diag(diag, OSF_FIELD_RHO_MAX, -1, H_F64 + 88u);
-        return OSF_E_FIELD_RANGE;
     }
     return OSF_OK;
 }
 
-static osf_status load_profile(const uint8_t *rec, uint32_t rec_off, int32_t index,
+static osf_status load_profile(const uint8_t *image, uint32_t rec_off, int32_t index,
                                osf_table *t, osf_diag *diag)
 {
+    const uint8_t *rec = image + rec_off;
     osf_profile *p = &t->profile[index];
-    osf_param v[OSF_IMAGE_PROFILE_F64];
-    osf_field bad;
-    uint32_t i;
 
     if (!name_ok(rec + P_TEST, p->test)) {
         set_diag(diag, OSF_FIELD_NONE, index, rec_off + P_TEST);
@@ -273,35 +348,17 @@ static osf_status load_profile(const uint8_t *rec, uint32_t rec_off, int32_t ind
         set_diag(diag, OSF_FIELD_NONE, index, rec_off + P_MEMBER);
         return OSF_E_IMAGE_NAME;
     }
-    for (i = 0u; i < OSF_IMAGE_PROFILE_F64; i++) {
-        uint32_t off = P_F64 + 8u * i;
-        osf_status st = field(rec, off, &profile_range[i], &v[i]);
+    {
+        osf_field bad = OSF_FIELD_NONE;
+        osf_status st = osf__load_profile_fields(image + H_F64, rec + P_F64, t, p, &bad);
         if (st != OSF_OK) {
-            set_diag(diag, (osf_field)((uint32_t)OSF_FIELD_H + i), index, rec_off + off);
+            /* OSF_E_ENVELOPE_Z names no field: the record's offset */
+            uint32_t at = (bad == OSF_FIELD_NONE)
+                              ? rec_off
+                              : rec_off + P_F64 + 8u * ((uint32_t)bad - (uint32_t)OSF_FIELD_H);
+            set_diag(diag, bad, index, at);
             return st;
         }
-    }
-    p->h = v[0];
-    p->d_ref = v[1];
-    p->s = v[2];
-    p->n_fill = v[3];
-    p->i_chute = v[4];
-    p->c_z = v[5];
-    p->s_fb = v[6];
-    p->i_fb = v[7];
-    p->r_m_test = v[8];
-    p->v_i_test = v[9];
-    p->c_k_test = v[10];
-    p->cos_gamma_test = v[11];
-    bad = derive(t, p, v[12], v[13], v[14], v[15]);
-    if (bad != OSF_FIELD_NONE) {
-        set_diag(diag, bad, index,
-                 rec_off + P_F64 + 8u * (uint32_t)((uint32_t)bad - (uint32_t)OSF_FIELD_H));
-        return OSF_E_FIELD_DERIVED;
-    }
-    if (!envelope_z_ok(t, p)) {
-        set_diag(diag, OSF_FIELD_NONE, index, rec_off);
-        return OSF_E_ENVELOPE_Z;
     }
     return OSF_OK;
 }
@@ -310,10 +367,6 @@ osf_status osf_table_load(const uint8_t *image, size_t image_len, osf_table *tab
                           osf_diag *diag)
 {
     osf_status st;
-    osf_param lo_factor;
-    osf_param hi_factor;
-    osf_param rm_min;
-    osf_param rm_max;
     int32_t i;
 
     set_diag(diag, OSF_FIELD_NONE, -1, 0u);
@@ -329,25 +382,15 @@ osf_status osf_table_load(const uint8_t *image, size_t image_len, osf_table *tab
         zero_table(table);
         return st;
     }
-    lo_factor = table->rm_lo;
-    hi_factor = table->rm_hi;
     for (i = 0; i < (int32_t)table->count; i++) {
         uint32_t off = OSF_IMAGE_HEADER_BYTES + (uint32_t)i * OSF_IMAGE_PROFILE_BYTES;
-        st = load_profile(image + off, off, i, table, diag);
+        st = load_profile(image, off, i, table, diag);
         if (st != OSF_OK) {
             zero_table(table);
             return st;
         }
     }
-    rm_min = table->profile[0].r_m_test;
-    rm_max = rm_min;
-    for (i = 1; i < (int32_t)table->count; i++) {
-        osf_param r = table->profile[i].r_m_test;
-        rm_min = (r < rm_min) ? r : rm_min;
-        rm_max = (r > rm_max) ? r : rm_max;
-    }
-    table->rm_lo = lo_factor * rm_min;
-    table->rm_hi = hi_factor * rm_max;
+    osf__load_rm_range(image + H_F64, table);
     table->magic_ok = OSF_TABLE_VALID;
     return OSF_OK;
 }

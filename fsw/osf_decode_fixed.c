@@ -1,0 +1,270 @@
+/*
+ * osf_decode_fixed.c - fixed kind: binary64 bit patterns to Q values, and the load-time
+ * wide values (osf_fxw) the table loader derives its kernel constants with.
+ * Integer code only (see osf_fixed.h); nothing here runs in osf_predict.
+ */
+#include "osf_fixed.h"
+
+#if defined(OSF_NUMERIC_FIXED)
+
+#define F64_EXP_MASK 0x7FFu
+#define F64_FRAC_MASK UINT64_C(0x000FFFFFFFFFFFFF)
+#define TOP_BIT (UINT64_C(1) << 63)
+
+static osf_fxw fxw_zero(void)
+{
+    osf_fxw z;
+    z.m = 0u;
+    z.e = 0;
+    z.neg = 0u;
+    return z;
+}
+
+/* Shift m left until bit 63 is set (at most 63 steps; m != 0). */
+static osf_fxw normalise(uint64_t m, int32_t e, uint32_t neg)
+{
+    osf_fxw r;
+    uint32_t i;
+    if (m == 0u) {
+        return fxw_zero();
+    }
+    for (i = 0u; i < 63u && (m & TOP_BIT) == 0u; i++) {
+        m <<= 1;
+        e--;
+    }
+    r.m = m;
+    r.e = e;
+    r.neg = neg;
+    return r;
+}
+
+osf_fxw osf__fxw_from_f64(uint64_t bits)
+{
+    uint32_t neg = (uint32_t)(bits >> 63);
+    int32_t exp = (int32_t)((bits >> 52) & F64_EXP_MASK);
+    uint64_t frac = bits & F64_FRAC_MASK;
+    if (exp == 0) {
+        /* zero (either sign: +0) or subnormal: frac 2^-1074 */
+        return normalise(frac, -1074, frac == 0u ? 0u : neg);
+    }
+    return normalise(frac | (UINT64_C(1) << 52), exp - 1075, neg);
+}
+
+osf_fxw osf__fxw_from_q(int64_t v, uint32_t q)
+{
+    uint64_t mag = (v < 0) ? (0u - (uint64_t)v) : (uint64_t)v;
+    return normalise(mag, -(int32_t)q, v < 0 ? 1u : 0u);
+}
+
+/*
+ * Scaling and overflow: the 128-bit product of two mantissas in [2^63, 2^64) lies in
+ * [2^126, 2^128); its top 64 bits (rounded half up on bit 63 of the low word) are the new
+ * mantissa. Exponents add; they stay far inside int32 (binary64 exponents, few steps).
+ */
+osf_fxw osf__fxw_mul(osf_fxw a, osf_fxw b)
+{
+    uint64_t a_hi = a.m >> 32;
+    uint64_t a_lo = a.m & 0xFFFFFFFFu;
+    uint64_t b_hi = b.m >> 32;
+    uint64_t b_lo = b.m & 0xFFFFFFFFu;
+    uint64_t hh, hl, lh, ll, mid, lo, hi, carry;
+    int32_t e;
+    osf_fxw r;
+
+    if (a.m == 0u || b.m == 0u) {
+        return fxw_zero();
+    }
+    hh = a_hi * b_hi;
+    hl = a_hi * b_lo;
+    lh = a_lo * b_hi;
+    ll = a_lo * b_lo;
+    mid = (ll >> 32) + (hl & 0xFFFFFFFFu) + (lh & 0xFFFFFFFFu); /* < 3 x 2^32 */
+    lo = (mid << 32) | (ll & 0xFFFFFFFFu);
+    hi = hh + (hl >> 32) + (lh >> 32) + (mid >> 32);
+    e = a.e + b.e + 64;
+    if ((hi & TOP_BIT) == 0u) {
+        hi = (hi << 1) | (lo >> 63);
+        lo <<= 1;
+        e--;
+    }
+    carry = lo >> 63; /* round half up on the discarded low word */
+    hi += carry;
+    if (hi == 0u) {   /* rounding carried out of 2^64 - 1 */
+        hi = TOP_BIT;
+        e++;
+    }
+    r.m = hi;
+    r.e = e;
+    r.neg = a.neg ^ b.neg;
+    return r;
+}
+
+/*
+ * Scaling and overflow: restoring division, 64 quotient bits of a.m / b.m with the
+ * dividend pre-doubled when a.m < b.m so that the quotient lies in [2^63, 2^64); the
+ * partial remainder is kept as a 65-bit (carry, r) pair. Rounded half up.
+ */
+osf_fxw osf__fxw_div(osf_fxw a, osf_fxw b)
+{
+    uint64_t r = a.m;
+    uint64_t d = b.m;
+    uint64_t q = 0u;
+    uint64_t carry = 0u;
+    int32_t e = a.e - b.e - 63;
+    uint32_t i;
+    osf_fxw out;
+
+    if (a.m == 0u || b.m == 0u) {
+        return fxw_zero(); /* b = 0 is excluded by the caller's range checks */
+    }
+    if (r < d) {
+        carry = r >> 63;
+        r <<= 1;
+        e--;
+    }
+    for (i = 0u; i < 64u; i++) {
+        q <<= 1;
+        if (carry != 0u || r >= d) {
+            r -= d; /* modulo 2^64: with carry set the true remainder is r + 2^64 */
+            q |= 1u;
+        }
+        carry = r >> 63;
+        r <<= 1;
+    }
+    if (carry != 0u || r >= d) { /* 2 x remainder >= divisor: round up */
+        q++;
+        if (q == 0u) {
+            q = TOP_BIT;
+            e++;
+        }
+    }
+    out.m = q;
+    out.e = e;
+    out.neg = a.neg ^ b.neg;
+    return out;
+}
+
+/*
+ * Scaling and overflow: both mantissas are halved before aligning so the sum of two
+ * values below 2^63 cannot wrap; the smaller operand is shifted right by the exponent
+ * difference (bits beyond 2^-63 of the larger are dropped); renormalised after.
+ */
+osf_fxw osf__fxw_sub(osf_fxw a, osf_fxw b)
+{
+    osf_fxw big = a;
+    osf_fxw small = b;
+    uint32_t small_neg = b.neg ^ 1u;
+    uint32_t big_neg = a.neg;
+    uint64_t mb, ms, m;
+    uint32_t neg;
+    int32_t d;
+
+    if (b.m == 0u) {
+        return a;
+    }
+    if (a.m == 0u) {
+        b.neg ^= 1u;
+        return b;
+    }
+    if (a.e < b.e || (a.e == b.e && a.m < b.m)) {
+        big = b;
+        small = a;
+        big_neg = b.neg ^ 1u;
+        small_neg = a.neg;
+    }
+    d = big.e - small.e;
+    mb = big.m >> 1;
+    ms = (d >= 63) ? 0u : (small.m >> 1) >> (uint32_t)d;
+    if (big_neg == small_neg) {
+        m = mb + ms;
+    } else {
+        m = mb - ms; /* |big| >= |small| */
+    }
+    neg = big_neg;
+    return normalise(m, big.e + 1, neg);
+}
+
+int32_t osf__fxw_cmp(osf_fxw a, osf_fxw b)
+{
+    int32_t mag;
+    int32_t sa = (a.m == 0u) ? 0 : (a.neg != 0u ? -1 : 1);
+    int32_t sb = (b.m == 0u) ? 0 : (b.neg != 0u ? -1 : 1);
+    if (sa != sb) {
+        return (sa < sb) ? -1 : 1;
+    }
+    if (sa == 0) {
+        return 0;
+    }
+    if (a.e != b.e) {
+        mag = (a.e < b.e) ? -1 : 1;
+    } else if (a.m != b.m) {
+        mag = (a.m < b.m) ? -1 : 1;
+    } else {
+        mag = 0;
+    }
+    return sa * mag;
+}
+
+bool osf__fxw_close(osf_fxw a, osf_fxw b, uint32_t rtol_log2)
+{
+    osf_fxw d = osf__fxw_sub(a, b);
+    osf_fxw lim = b;
+    d.neg = 0u;
+    lim.neg = 0u;
+    lim.e -= (int32_t)rtol_log2;
+    return osf__fxw_cmp(d, lim) <= 0;
+}
+
+/*
+ * Scaling and overflow: value x 2^q = m 2^(e + q). With m >= 2^63 any shift >= 0 gives a
+ * magnitude >= 2^63, which int64 cannot hold (refused). Otherwise m is shifted right by
+ * n = -(e + q) with round to nearest, ties to even; n >= 65 leaves less than 1/2 (0).
+ */
+bool osf__fxw_to_q(osf_fxw a, uint32_t q, int64_t *out)
+{
+    int64_t sh;
+    uint64_t keep, rem, half;
+    uint32_t n;
+    if (a.m == 0u) {
+        *out = 0;
+        return true;
+    }
+    sh = (int64_t)a.e + (int64_t)q;
+    if (sh >= 0) {
+        return false;
+    }
+    if (sh < -64) {
+        *out = 0;
+        return true;
+    }
+    n = (uint32_t)(-sh);
+    if (n == 64u) {
+        keep = 0u;
+        rem = a.m;
+        half = TOP_BIT;
+    } else {
+        keep = a.m >> n;
+        rem = a.m & ((UINT64_C(1) << n) - 1u);
+        half = UINT64_C(1) << (n - 1u);
+    }
+    if (rem > half || (rem == half && (keep & 1u) != 0u)) {
+        keep++;
+    }
+    if (keep > (uint64_t)INT64_MAX) {
+        return false;
+    }
+    *out = (a.neg != 0u) ? -(int64_t)keep : (int64_t)keep;
+    return true;
+}
+
+osf_fxd osf__fx_decode(uint64_t bits, uint32_t q, int64_t *out)
+{
+    if (osf__f64_is_nonfinite(bits)) {
+        return OSF_FXD_NOT_FINITE;
+    }
+    return osf__fxw_to_q(osf__fxw_from_f64(bits), q, out) ? OSF_FXD_OK : OSF_FXD_TOO_LARGE;
+}
+
+#else
+typedef int osf__decode_fixed_unused; /* other kinds: nothing here */
+#endif

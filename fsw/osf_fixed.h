@@ -1,0 +1,219 @@
+/*
+ * osf_fixed.h - private to fsw/, fixed kind only: Q formats, the range table, the
+ * validator limits derived from it, and the integer helpers.
+ *
+ * Notation: "Qn" = signed integer holding round(x * 2^n). Storage is int32 except
+ * osf_force (int64 Q30); every product is formed in 64 bits and narrowed with explicit
+ * round-to-nearest (half away from zero, on the magnitude: no right shift of a
+ * negative number, no signed overflow). Table decode is correctly rounded (ties to even).
+ *
+ * RANGE TABLE - every quantity and intermediate of the fixed kind, min/max over what the
+ * validator accepts (absolute limits of osf_config.h, narrowed by the fixed-only limits
+ * marked *), and headroom = (largest value the format holds) / (max).
+ *
+ *  quantity                     format     min        max        headroom  where
+ *  ---- inputs (osf_input, osf_profile_at) -------------------------------------------
+ *  V_i                          i32 Q22    5          400        1.28      API
+ *  rho                          i32 Q30    0.01       1.6        1.25      API
+ *  gamma                        i32 Q30    0          pi/2       1.27      API
+ *  R_m (osf_profile_at)         i32 Q26    >0         10         3.2       API
+ *  ---- table fields (decoded, range-checked in their own Q) ---------------------------
+ *  g                            i32 Q26    0.5        30         1.07
+ *  mass                         i32 Q14    1          1e5        1.31
+ *  inv_mass                     i32 Q30    1e-5       1          2
+ *  rm_cutoff, r_m_test          i32 Q26    >0         10         3.2
+ *  rm_ext_lo (factor)           i32 Q30    >0         1          2
+ *  rm_ext_hi (factor)           i32 Q24    1          100        1.28
+ *  z_fit_min / z_fit_max        i32 Q26    -2 / >0    0 / 1.2    16
+ *  v_i_min/max, v_i_test        i32 Q22    5          400        1.28
+ *  rho_min/max                  i32 Q30    0.01       1.6        1.25
+ *  gamma_max                    i32 Q30    0          pi/2       1.27
+ *  H                            i32 Q28    0.1        5          1.6
+ *  D_ref                        i32 Q24    0.1        100        1.28
+ *  S                            i32 Q20    0.1 *      2000       1.024
+ *  S_fb                         i32 Q20    0          2000       1.024
+ *  n_fill                       i32 Q24    0.5        100        1.28
+ *  I_chute / I_fb               i32 Q29    0.05 / 0   2          2
+ *  C_z                          i32 Q28    0.01       5          1.6
+ *  c_k_test                     i32 Q28    >0         5          1.6
+ *  cos_gamma_test               i32 Q30    0          1          2
+ *  sqrt_s (checked only)        i32 Q20    >0         2000       1.024
+ *  s_1p5 (checked only)         i32 Q8     >0         4e6        2.1
+ *  ck_prefactor                 i32 Q28    0.01 *     5          1.6
+ *  hn (checked only)            i32 Q22    >0         500        1.024
+ *  ---- kernel constants, per profile (derived at load in osf_fxw, rounded once) -------
+ *  k_rm1 = rho_max S^1.5 / m    i32 Q26    >0         10 *       3.2
+ *  k_zc  = H n_fill C_z         i32 Q24    >0         64 *       2
+ *  k_zr1 = k_zc k_rm1           i32 Q26    0          16 *       2
+ *  k_zg1 = hn g D_ref/v_min^2   i32 Q26    >0         18         1.78  (Z >= -2 at the
+ *                                                                  envelope corner)
+ *  k_ck                         i32 Q28    0.01 *     5          1.6
+ *  k_f = S / 2                  i32 Q21    0.05       1000       1.024
+ *  ---- per call, osf_predict ----------------------------------------------------------
+ *  V2 = V_i^2                   i64 Q44    25         1.6e5      3.28  (exact)
+ *  qv = rho V_i^2               i64 Q44    0.25       2.56e5     2.05
+ *  qs = qv k_f                  i64 Q34    0.0125     2.56e8     2.10
+ *  fk = qs k_ck                 i64 Q32    1.25e-4    1.28e9     1.68
+ *  F_max = fk J                 i64 Q30    1.27e-5    5.92e9     1.45
+ *  F sum (mean): sum(F >> 10)   u64 Q20    0          1024 x 5.92e9  2.9 (1024 profiles)
+ *  rho' = rho / rho_max         i32 Q30    0.00625    1          2
+ *  r = v_i_min / V_i            i32 Q30    0.0125     1          2
+ *  r2 = r^2                     i32 Q30    1.6e-4     1          2
+ *  x2 = gamma^2                 i64 Q60    0          2.47       3.24  (exact)
+ *  t = gamma^2                  i32 Q29    0          2.47       1.62
+ *  cos Horner partials          i64 Q60    -0.5       1          8
+ *  cos(gamma)                   i32 Q30    0          1          2
+ *  u' = r2 cos                  i32 Q30    0          1          2
+ *  R_m = k_rm1 rho'             i64 Q56 -> i32 Q26   0    10     12.8 / 3.2
+ *  A = k_zr1 rho'               i64 Q56    0          16         8
+ *  B = k_zg1 u'                 i64 Q56    0          18         7.1
+ *  Z = A - B                    i64 Q56    -18        16         7.1   (envelope: [-2, 1.2])
+ *  Z                            i32 Q26    -2         1.2        16
+ *  J Horner partials (Z >= 0)   i32 Q28    -1.813     1.652      4.4   (products i64 Q54)
+ *  J                            i32 Q28    0.1013     4.626      1.73
+ *  C_k = k_ck J                 i64 Q56 -> i32 Q26   1.0e-3  23.13   5.5 / 1.38
+ *  ---- per call, osf_profile_at -------------------------------------------------------
+ *  A50 = k_zc R_m               i64 Q50    0          640        12.8
+ *  B50, Z50                     i64 Q50    -18        640        12.8  (refused outside
+ *                                                                  [-2, 1.2])
+ *
+ * Fixed-only limits (*): a table the double kind accepts is refused by the fixed kind,
+ * with OSF_E_FIELD_RANGE on the field, when S < 0.1 m^2 or ck_prefactor < 0.01 (the
+ * relative resolution of F_max and C_k would exceed 1e-5) or H n_fill C_z > 64 (field hn),
+ * and with OSF_E_ENVELOPE_Z when, at rho_max, R_m > 10 or the C_z term of Z exceeds 16.
+ * Field ranges are compared after rounding to the field's Q.
+ */
+#ifndef OSF_FIXED_H
+#define OSF_FIXED_H
+
+#include "osf_internal.h"
+
+#if defined(OSF_NUMERIC_FIXED)
+
+/* ---- Q formats (fractional bits) of the intermediates, see the range table ---- */
+#define OSF_FXQ_V2 44     /* V_i^2 and qv */
+#define OSF_FXQ_QS 34     /* qv k_f */
+#define OSF_FXQ_FK 32     /* qv k_f k_ck */
+#define OSF_FXQ_UNIT 30   /* rho', r, r2, cos, u' */
+#define OSF_FXQ_T 29      /* gamma^2 for the cosine Horner */
+#define OSF_FXQ_POLY 60   /* cosine Horner partials */
+#define OSF_FXQ_J 28      /* J(Z) and its Horner partials */
+#define OSF_FXQ_Z56 56    /* A, B, Z in osf_predict */
+#define OSF_FXQ_Z50 50    /* A, B, Z in osf_profile_at */
+#define OSF_FXQ_K_RM1 OSF_Q_RATIO
+#define OSF_FXQ_K_ZR1 OSF_Q_RATIO
+#define OSF_FXQ_K_ZG1 OSF_Q_RATIO
+
+/* ---- Validator limits, each = round(limit x 2^Q) of osf_config.h (or the fixed-only
+ *      limit of the range table); tests/test_kinds_range.c checks every one. ---- */
+#define OSF_FX_G_MIN 33554432             /* 0.5, Q26 */
+#define OSF_FX_G_MAX 2013265920           /* 30, Q26 */
+#define OSF_FX_MASS_MIN 16384             /* 1 kg, Q14 */
+#define OSF_FX_MASS_MAX 1638400000        /* 1e5 kg, Q14 */
+#define OSF_FX_INV_MASS_MIN 10737         /* 1e-5, Q30 */
+#define OSF_FX_INV_MASS_MAX 1073741824    /* 1, Q30 */
+#define OSF_FX_R_M_MAX 671088640          /* OSF_LIM_R_M_MAX 10, Q26 */
+#define OSF_FX_ONE_Q30 1073741824         /* 1, Q30 */
+#define OSF_FX_ONE_Q24 16777216           /* 1, Q24 */
+#define OSF_FX_RM_EXT_HI_MAX 1677721600   /* 100, Q24 */
+#define OSF_FX_Z_HARD_MIN (-134217728)    /* -2, Q26 */
+#define OSF_FX_Z_HARD_MAX 80530637        /* 1.2, Q26 */
+#define OSF_FX_V_I_MIN 20971520           /* 5 m/s, Q22 */
+#define OSF_FX_V_I_MAX 1677721600         /* 400 m/s, Q22 */
+#define OSF_FX_RHO_MIN 10737418           /* 0.01 kg/m^3, Q30 */
+#define OSF_FX_RHO_MAX 1717986918         /* 1.6 kg/m^3, Q30 */
+#define OSF_FX_GAMMA_MAX 1686629713       /* pi/2, Q30 */
+#define OSF_FX_H_MIN 26843546             /* 0.1, Q28 */
+#define OSF_FX_H_MAX 1342177280           /* 5, Q28 */
+#define OSF_FX_D_REF_MIN 1677722          /* 0.1 m, Q24 */
+#define OSF_FX_D_REF_MAX 1677721600       /* 100 m, Q24 */
+#define OSF_FX_S_MIN 104858               /* 0.1 m^2, Q20 (fixed-only; double: 0.01) */
+#define OSF_FX_S_MAX 2097152000           /* 2000 m^2, Q20 (also S_fb, sqrt_s) */
+#define OSF_FX_N_FILL_MIN 8388608         /* 0.5, Q24 */
+#define OSF_FX_N_FILL_MAX 1677721600      /* 100, Q24 */
+#define OSF_FX_I_MIN 26843546             /* 0.05, Q29 */
+#define OSF_FX_I_MAX 1073741824           /* 2, Q29 */
+#define OSF_FX_C_Z_MIN 2684355            /* 0.01, Q28 */
+#define OSF_FX_C_Z_MAX 1342177280         /* 5, Q28 */
+#define OSF_FX_C_K_MAX 1342177280         /* 5, Q28 (c_k_test, ck_prefactor) */
+#define OSF_FX_CK_PRE_MIN 2684355         /* 0.01, Q28 (fixed-only; double: > 0) */
+#define OSF_FX_S_1P5_MAX 1024000000       /* 4e6 = S_max^2 (as the double check), Q8 */
+#define OSF_FX_HN_MAX 2097152000          /* 500 = H_max n_fill_max, Q22 */
+#define OSF_FX_S_1P5_Q 8
+#define OSF_FX_HN_Q 22
+/* Fixed-only bounds on kernel constants (range table rows marked *). */
+#define OSF_FX_K_ZC_MAX 1073741824        /* 64, Q24 */
+#define OSF_FX_K_ZR1_MAX 1073741824       /* 16, Q26 */
+
+/* Eq. 9 coefficients, Q28 (= round(OSF_Jn x 2^28)). */
+#define OSF_FX_J1 486673482
+#define OSF_FX_J2 443509060
+#define OSF_FX_J3 132419210
+#define OSF_FX_J4 32346472
+#define OSF_FX_ONE_Q28 268435456
+
+/* Cosine coefficients, Q60 (= round(OSF_COS_Cn x 2^60), the same polynomial). */
+#define OSF_FX_COS_C0 INT64_C(1152921504353958528)
+#define OSF_FX_COS_C1 INT64_C(-576460744907145088)
+#define OSF_FX_COS_C2 INT64_C(48038360966638536)
+#define OSF_FX_COS_C3 INT64_C(-1601219052263124)
+#define OSF_FX_COS_C4 INT64_C(28546522490926)
+#define OSF_FX_COS_C5 INT64_C(-300353290560)
+#define OSF_FX_HALF_PI_Q30 1686629713     /* pi/2, Q30 */
+
+/* Z hard range in Q50 (osf_profile_at). */
+#define OSF_FX_Z_HARD_MIN_Q50 INT64_C(-2251799813685248)
+#define OSF_FX_Z_HARD_MAX_Q50 INT64_C(1351079888211149)
+
+/* Relative tolerance of the derived-constant checks at load: 2^-30 (~0.93e-9, the
+ * double kind uses 1e-9; the wide arithmetic below is exact to 2^-62). */
+#define OSF_FX_RTOL_LOG2 30
+
+/* ---- Narrowing helpers (per-call path) ----
+ * Scaling and overflow: x / 2^n rounded half away from zero, computed on the magnitude
+ * (|x| <= 2^63, + 2^(n-1) cannot wrap a uint64); n in [1, 62]. The result is smaller
+ * than x in magnitude, so it always fits. */
+int64_t osf__fx_rshr(int64_t x, uint32_t n);
+
+/* Scaling and overflow: round(a b / 2^n), a, b int32 so a b is exact in int64
+ * (|a b| <= 2^62); n in [1, 62]. */
+int64_t osf__fx_mul(int32_t a, int32_t b, uint32_t n);
+
+/* Scaling and overflow: round(a b / 2^n) for a 64-bit a and 32-bit b, through a 96-bit
+ * product in two 32x32->64 partial products; n in [1, 63]. The caller guarantees (range
+ * table) |a b / 2^n| < 2^62. */
+int64_t osf__fx_mul64(int64_t a, int32_t b, uint32_t n);
+
+/* cos(x), x in Q30 clamped to [0, pi/2], result Q30 in [0, 2^30]. */
+int32_t osf__fx_cos_q30(int32_t x_q30);
+
+/* ---- Load-time wide values (integer only) ----
+ * A value (-1)^neg m 2^e with a 64-bit mantissa m normalised to m >= 2^63 (or m = 0).
+ * Used only to decode and derive the table's kernel constants: products, quotients and
+ * differences of binary64 fields keep 2^-62 relative precision whatever their scale, and
+ * each kernel constant is then rounded once to its Q. Cannot overflow (32-bit exponent,
+ * fed by binary64 exponents and a bounded number of operations). */
+typedef struct {
+    uint64_t m;
+    int32_t e;
+    uint32_t neg;
+} osf_fxw;
+
+typedef enum { OSF_FXD_OK = 0, OSF_FXD_NOT_FINITE, OSF_FXD_TOO_LARGE } osf_fxd;
+
+/* binary64 bit pattern -> round(x 2^q), correctly rounded (ties to even), into *out.
+ * NaN/Inf: OSF_FXD_NOT_FINITE; |result| >= 2^63: OSF_FXD_TOO_LARGE (out unchanged). */
+osf_fxd osf__fx_decode(uint64_t bits, uint32_t q, int64_t *out);
+
+osf_fxw osf__fxw_from_f64(uint64_t bits); /* finite input, exact */
+osf_fxw osf__fxw_from_q(int64_t v, uint32_t q); /* v / 2^q, exact */
+osf_fxw osf__fxw_mul(osf_fxw a, osf_fxw b);
+osf_fxw osf__fxw_div(osf_fxw a, osf_fxw b); /* b != 0 */
+osf_fxw osf__fxw_sub(osf_fxw a, osf_fxw b);
+int32_t osf__fxw_cmp(osf_fxw a, osf_fxw b); /* -1, 0, 1 */
+bool osf__fxw_close(osf_fxw a, osf_fxw b, uint32_t rtol_log2); /* |a-b| <= |b| 2^-k */
+/* round(a 2^q) (ties to even) into *out if it fits int64; false otherwise. */
+bool osf__fxw_to_q(osf_fxw a, uint32_t q, int64_t *out);
+
+#endif /* OSF_NUMERIC_FIXED */
+#endif /* OSF_FIXED_H */

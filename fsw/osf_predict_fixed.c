@@ -1,0 +1,311 @@
+/*
+ * osf_predict_fixed.c - fixed kind: Eqs. 1, 2, 8, 9, 10 over every profile, flags,
+ * envelope, and the cosine, in integers only. Same structure as osf_predict.c (double
+ * and float); Q formats and ranges: the range table in osf_fixed.h.
+ */
+#include "osf_fixed.h"
+
+#if defined(OSF_NUMERIC_FIXED)
+
+/* ---------------------------------------------------------------- helpers */
+
+int64_t osf__fx_rshr(int64_t x, uint32_t n)
+{
+    uint64_t mag = (x < 0) ? (0u - (uint64_t)x) : (uint64_t)x;
+    uint64_t r = (mag + (UINT64_C(1) << (n - 1u))) >> n;
+    return (x < 0) ? -(int64_t)r : (int64_t)r;
+}
+
+int64_t osf__fx_mul(int32_t a, int32_t b, uint32_t n)
+{
+    return osf__fx_rshr((int64_t)a * (int64_t)b, n);
+}
+
+int64_t osf__fx_mul64(int64_t a, int32_t b, uint32_t n)
+{
+    uint64_t ua = (a < 0) ? (0u - (uint64_t)a) : (uint64_t)a;
+    uint64_t ub = (b < 0) ? (uint64_t)(0u - (uint32_t)b) : (uint64_t)(uint32_t)b;
+    uint64_t p_hi = (ua >> 32) * ub;          /* < 2^32 x 2^31 = 2^63 */
+    uint64_t p_lo = (ua & 0xFFFFFFFFu) * ub;  /* < 2^63 */
+    /* 128-bit (hi:lo) = p_hi 2^32 + p_lo + 2^(n-1) */
+    uint64_t lo = p_lo + (p_hi << 32);
+    uint64_t hi = (p_hi >> 32) + ((lo < p_lo) ? 1u : 0u);
+    uint64_t half = UINT64_C(1) << (n - 1u);
+    uint64_t r;
+    lo += half;
+    hi += (lo < half) ? 1u : 0u;
+    r = (hi << (64u - n)) | (lo >> n); /* n in [1, 63]; |result| < 2^62 (range table) */
+    return ((a < 0) != (b < 0)) ? -(int64_t)r : (int64_t)r;
+}
+
+/*
+ * Cosine: the polynomial of osf_internal.h (OSF_COS_C0..C5 rounded to Q60), Horner in
+ * t = x^2. Scaling and overflow: x <= pi/2 in Q30, x^2 exact in Q60 (< 2.47 x 2^60), t
+ * rounded to Q29 (< 2^31); every partial sum |p| <= 1 stays Q60 in int64 (headroom 8)
+ * and p t is formed by osf__fx_mul64 (96-bit). Result rounded to Q30 and clamped to
+ * [0, 1] (the fit may dip 2.2e-10 below 0 at pi/2).
+ */
+int32_t osf__fx_cos_q30(int32_t x_q30)
+{
+    int32_t x = (x_q30 > 0) ? x_q30 : 0;
+    int64_t x2;   /* Q60 */
+    int32_t t;    /* Q29 */
+    int64_t p;    /* Q60 */
+    int64_t c;    /* Q30 */
+    x = (x < OSF_FX_HALF_PI_Q30) ? x : OSF_FX_HALF_PI_Q30;
+    x2 = (int64_t)x * (int64_t)x;
+    t = (int32_t)osf__fx_rshr(x2, 2u * OSF_FXQ_UNIT - OSF_FXQ_T);
+    p = OSF_FX_COS_C5;
+    p = OSF_FX_COS_C4 + osf__fx_mul64(p, t, OSF_FXQ_T);
+    p = OSF_FX_COS_C3 + osf__fx_mul64(p, t, OSF_FXQ_T);
+    p = OSF_FX_COS_C2 + osf__fx_mul64(p, t, OSF_FXQ_T);
+    p = OSF_FX_COS_C1 + osf__fx_mul64(p, t, OSF_FXQ_T);
+    p = OSF_FX_COS_C0 + osf__fx_mul64(p, t, OSF_FXQ_T);
+    c = osf__fx_rshr(p, OSF_FXQ_POLY - OSF_FXQ_UNIT);
+    c = (c > 0) ? c : 0;
+    c = (c < OSF_FX_ONE_Q30) ? c : OSF_FX_ONE_Q30;
+    return (int32_t)c;
+}
+
+/* Public cosine: Q30 angle in, Q26 ratio out (rounded). */
+osf_ratio osf_cos(osf_angle x)
+{
+    return (osf_ratio)osf__fx_rshr(osf__fx_cos_q30(x), OSF_FXQ_UNIT - OSF_Q_RATIO);
+}
+
+/* ---------------------------------------------------------------- per call */
+
+/* Per-call terms shared by every profile. */
+typedef struct {
+    int64_t qv;    /* rho V_i^2, Pa, Q44 */
+    int32_t rho1;  /* rho / rho_max, Q30 */
+    int32_t u1;    /* cos(gamma) (v_i_min / V_i)^2, Q30 */
+} call_terms;
+
+static osf_status check_input(const osf_table *t, const osf_input *in)
+{
+    /* Integers are always finite: the *_NOT_FINITE statuses cannot occur here. */
+    if (!(in->v_i_mps >= t->v_i_min && in->v_i_mps <= t->v_i_max)) {
+        return OSF_E_V_I_RANGE;
+    }
+    if (!(in->rho_kgpm3 >= t->rho_min && in->rho_kgpm3 <= t->rho_max)) {
+        return OSF_E_RHO_RANGE;
+    }
+    if (!(in->gamma_from_vertical_rad >= 0 && in->gamma_from_vertical_rad <= t->gamma_max)) {
+        return OSF_E_GAMMA_RANGE;
+    }
+    return OSF_OK;
+}
+
+/*
+ * Scaling and overflow (inputs validated: v_i_min <= V <= v_i_max <= 400, 0 < rho <=
+ * rho_max <= 1.6): V^2 exact in Q44 (<= 1.6e5, headroom 3.3); qv = V^2 rho back to Q44
+ * (<= 2.56e5, headroom 2); rho1 = rho/rho_max and r = v_i_min/V are in (0, 1] by the
+ * checks, Q30 by a rounded 64/32 division ((x << 30) < 2^61); r^2 and r^2 cos rounded
+ * back to Q30, both in [0, 1].
+ */
+static call_terms terms(const osf_table *t, const osf_input *in)
+{
+    call_terms c;
+    uint64_t v = (uint64_t)(uint32_t)in->v_i_mps;               /* Q22 */
+    uint64_t rmax = (uint64_t)(uint32_t)t->rho_max;              /* Q30 */
+    uint64_t num;
+    int64_t v2 = (int64_t)in->v_i_mps * (int64_t)in->v_i_mps;    /* Q44 */
+    int32_t r;
+    int32_t r2;
+    c.qv = osf__fx_mul64(v2, in->rho_kgpm3, OSF_Q_DENSITY);
+    num = ((uint64_t)(uint32_t)in->rho_kgpm3 << OSF_FXQ_UNIT) + rmax / 2u;
+    c.rho1 = (int32_t)(num / rmax);
+    num = ((uint64_t)(uint32_t)t->v_i_min << OSF_FXQ_UNIT) + v / 2u;
+    r = (int32_t)(num / v);
+    r2 = (int32_t)osf__fx_mul(r, r, OSF_FXQ_UNIT);
+    c.u1 = (int32_t)osf__fx_mul(r2, osf__fx_cos_q30(in->gamma_from_vertical_rad), OSF_FXQ_UNIT);
+    return c;
+}
+
+/*
+ * Eq. 9: the quartic for Z >= 0, its linearisation for Z < 0. Scaling and overflow: Z is
+ * Q26 in [-2, 1.2] (load-time envelope check, or the run-time check of
+ * osf_profile_at); coefficients and partials Q28 with |p| <= 1.813 (headroom 4.4); each
+ * Z p is exact in int64 (Q54) and rounded back to Q28; J in [0.101, 4.63] (headroom 1.7).
+ */
+static int32_t j_of_z(int32_t z)
+{
+    int32_t p;
+    if (z < 0) {
+        return OSF_FX_ONE_Q28 - (int32_t)osf__fx_mul(OSF_FX_J1, z, OSF_Q_RATIO);
+    }
+    p = -OSF_FX_J4;
+    p = -OSF_FX_J3 + (int32_t)osf__fx_mul(z, p, OSF_Q_RATIO);
+    p = OSF_FX_J2 + (int32_t)osf__fx_mul(z, p, OSF_Q_RATIO);
+    p = -OSF_FX_J1 + (int32_t)osf__fx_mul(z, p, OSF_Q_RATIO);
+    return OSF_FX_ONE_Q28 + (int32_t)osf__fx_mul(z, p, OSF_Q_RATIO);
+}
+
+static uint32_t flags_of(const osf_table *t, osf_ratio r_m, osf_ratio z)
+{
+    uint32_t f = 0u;
+    f |= (r_m > t->rm_cutoff) ? OSF_FLAG_RM_ABOVE_CUTOFF : 0u;
+    f |= (r_m < t->rm_lo || r_m > t->rm_hi) ? OSF_FLAG_RM_EXTRAPOLATED : 0u;
+    f |= (z < t->z_fit_min) ? OSF_FLAG_Z_BELOW_FIT : 0u;
+    f |= (z >= t->z_fit_max) ? OSF_FLAG_Z_ABOVE_FIT : 0u;
+    return f;
+}
+
+/*
+ * Eqs. 8 and 1 for one profile. Scaling and overflow: C_k = k_ck J is Q56 in int64
+ * (<= 23.1, headroom 5.5) rounded to Q26 (headroom 1.38). F_max keeps 64-bit
+ * precision all the way: qs = qv k_f (Q34, <= 2.56e8), fk = qs k_ck (Q32, <= 1.28e9),
+ * F = fk J (Q30, <= 5.92e9, headroom 1.45), each by osf__fx_mul64.
+ */
+static void eval(const osf_table *t, const osf_profile *p, const call_terms *c, int32_t r_m,
+                 int32_t z, osf_profile_result *out)
+{
+    int32_t j = j_of_z(z); /* Q28 */
+    int64_t qs = osf__fx_mul64(c->qv, p->k_f, OSF_FXQ_V2 + OSF_Q_K_F - OSF_FXQ_QS);
+    int64_t fk = osf__fx_mul64(qs, p->k_ck, OSF_FXQ_QS + OSF_Q_K_CK - OSF_FXQ_FK);
+    out->r_m = r_m;
+    out->z = z;
+    out->j = (osf_ratio)osf__fx_rshr(j, OSF_FXQ_J - OSF_Q_RATIO);
+    out->c_k = (osf_ratio)osf__fx_mul(p->k_ck, j, OSF_Q_K_CK + OSF_FXQ_J - OSF_Q_RATIO);
+    out->f_max = osf__fx_mul64(fk, j, OSF_FXQ_FK + OSF_FXQ_J - OSF_Q_FORCE);
+    out->flags = flags_of(t, r_m, z);
+}
+
+static void zero_profile(osf_profile_result *r)
+{
+    r->r_m = 0;
+    r->z = 0;
+    r->j = 0;
+    r->c_k = 0;
+    r->f_max = 0;
+    r->flags = OSF_FLAG_INVALID;
+}
+
+static void zero_result(osf_result *r)
+{
+    uint32_t i;
+    r->count = 0u;
+    for (i = 0u; i < (uint32_t)OSF_MAX_PROFILES; i++) {
+        zero_profile(&r->profile[i]);
+    }
+    r->envelope.max = 0;
+    r->envelope.max_index = 0u;
+    r->envelope.min = 0;
+    r->envelope.mean = 0;
+    r->envelope.flags = OSF_FLAG_INVALID;
+}
+
+static osf_status check_call(const osf_table *t, const osf_input *in)
+{
+    if (t == NULL || in == NULL) {
+        return OSF_E_NULL;
+    }
+    /* a table written past osf_table_load (or never loaded) is refused, not trusted */
+    if (t->magic_ok != OSF_TABLE_VALID || t->count == 0u || t->count > (uint32_t)OSF_MAX_PROFILES) {
+        return OSF_E_TABLE_INVALID;
+    }
+    return check_input(t, in);
+}
+
+/*
+ * Mean of count F values (each in [0, 5.92e9 x 2^30) < 2^63), rounded to nearest.
+ * Scaling and overflow: the sum is kept as hi = sum(F >> 10) (<= 1024 x 2^53 < 2^64) and
+ * lo = sum(F & 1023) (< 2^20); mean = floor((hi 2^10 + lo + n/2) / n) computed as
+ * (hi / n) 2^10 + ((hi % n) 2^10 + lo + n/2) / n, every term far below 2^64.
+ */
+static int64_t mean_of(uint64_t hi, uint64_t lo, uint32_t n)
+{
+    uint64_t q = hi / n;
+    uint64_t rest = ((hi % n) << 10) + lo + n / 2u;
+    return (int64_t)((q << 10) + rest / n);
+}
+
+osf_status osf_predict(const osf_table *table, const osf_input *input, osf_result *result)
+{
+    osf_status st;
+    call_terms c;
+    uint64_t sum_hi = 0u;
+    uint64_t sum_lo = 0u;
+    uint32_t i;
+
+    if (result == NULL) {
+        return OSF_E_NULL;
+    }
+    zero_result(result);
+    st = check_call(table, input);
+    if (st != OSF_OK) {
+        return st;
+    }
+    c = terms(table, input);
+    result->envelope.flags = 0u;
+    for (i = 0u; i < table->count; i++) {
+        const osf_profile *p = &table->profile[i];
+        osf_profile_result *r = &result->profile[i];
+        /* Eq. 2 and Eq. 10 in Q56: A = k_zr1 rho1 (<= 16), B = k_zg1 u1 (<= 18) */
+        int32_t r_m = (int32_t)osf__fx_mul(p->k_rm1, c.rho1, OSF_FXQ_K_RM1 + OSF_FXQ_UNIT -
+                                                                 OSF_Q_RATIO);
+        int64_t a = (int64_t)p->k_zr1 * (int64_t)c.rho1;
+        int64_t b = (int64_t)p->k_zg1 * (int64_t)c.u1;
+        int32_t z = (int32_t)osf__fx_rshr(a - b, OSF_FXQ_Z56 - OSF_Q_RATIO);
+        uint64_t f;
+        eval(table, p, &c, r_m, z, r);
+        if (i == 0u || r->f_max > result->envelope.max) {
+            result->envelope.max = r->f_max;
+            result->envelope.max_index = i;
+        }
+        if (i == 0u || r->f_max < result->envelope.min) {
+            result->envelope.min = r->f_max;
+        }
+        f = (uint64_t)r->f_max;
+        sum_hi += f >> 10;
+        sum_lo += f & 1023u;
+        result->envelope.flags |= r->flags;
+    }
+    result->count = table->count;
+    result->envelope.mean = mean_of(sum_hi, sum_lo, table->count);
+    return OSF_OK;
+}
+
+/*
+ * Scaling and overflow: A = k_zc R_m is exact in Q50 (k_zc <= 64 Q24, R_m <= 10 Q26:
+ * <= 640, headroom 12.8); B = k_zg1 u1 (<= 18) rounded from Q56 to Q50; Z checked
+ * against the hard range in Q50 before it is narrowed to Q26.
+ */
+osf_status osf_profile_at(const osf_table *table, uint32_t index, const osf_input *input,
+                          osf_ratio r_m, osf_profile_result *out)
+{
+    osf_status st;
+    call_terms c;
+    const osf_profile *p;
+    int64_t a;
+    int64_t b;
+    int64_t z50;
+
+    if (out == NULL) {
+        return OSF_E_NULL;
+    }
+    zero_profile(out);
+    st = check_call(table, input);
+    if (st != OSF_OK) {
+        return st;
+    }
+    if (index >= table->count) {
+        return OSF_E_INDEX;
+    }
+    if (!(r_m > 0 && r_m <= OSF_FX_R_M_MAX)) {
+        return OSF_E_R_M_RANGE;
+    }
+    p = &table->profile[index];
+    c = terms(table, input);
+    a = (int64_t)p->k_zc * (int64_t)r_m;
+    b = osf__fx_rshr((int64_t)p->k_zg1 * (int64_t)c.u1, OSF_FXQ_Z56 - OSF_FXQ_Z50);
+    z50 = a - b;
+    if (!(z50 >= OSF_FX_Z_HARD_MIN_Q50 && z50 <= OSF_FX_Z_HARD_MAX_Q50)) {
+        return OSF_E_Z_RANGE;
+    }
+    eval(table, p, &c, r_m, (int32_t)osf__fx_rshr(z50, OSF_FXQ_Z50 - OSF_Q_RATIO), out);
+    return OSF_OK;
+}
+
+#endif

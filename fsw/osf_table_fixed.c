@@ -1,0 +1,277 @@
+/*
+ * osf_table_fixed.c - fixed kind: the kind-specific part of osf_table_load (osf_table.c
+ * does the image checks). Every binary64 field is decoded to its Q (correctly rounded)
+ * and range-checked against the limits of the range table (osf_fixed.h); the kernel
+ * constants are derived in load-time wide values (osf_fxw) straight from the image's
+ * binary64 patterns and rounded once to their Q.
+ */
+#include "osf_fixed.h"
+
+#if defined(OSF_NUMERIC_FIXED)
+
+#define H_F64_COUNT 13u
+
+typedef struct {
+    uint32_t q;   /* fractional bits the field is decoded to */
+    int32_t lo;   /* limits in that Q (osf_fixed.h) */
+    int32_t hi;
+    bool lo_open; /* value must be > lo (else >= lo) */
+} fx_range;
+
+/* Header fields, in osf_field order from OSF_FIELD_G. */
+static const fx_range header_range[H_F64_COUNT] = {
+    {OSF_Q_G, OSF_FX_G_MIN, OSF_FX_G_MAX, false},
+    {OSF_Q_MASS, OSF_FX_MASS_MIN, OSF_FX_MASS_MAX, false},
+    {OSF_Q_INV_MASS, OSF_FX_INV_MASS_MIN, OSF_FX_INV_MASS_MAX, false},
+    {OSF_Q_RATIO, 0, OSF_FX_R_M_MAX, true},                   /* rm_cutoff */
+    {30u, 0, OSF_FX_ONE_Q30, true},                           /* rm_ext_lo factor, Q30 */
+    {24u, OSF_FX_ONE_Q24, OSF_FX_RM_EXT_HI_MAX, false},       /* rm_ext_hi factor, Q24 */
+    {OSF_Q_RATIO, OSF_FX_Z_HARD_MIN, 0, false},               /* z_fit_min */
+    {OSF_Q_RATIO, 0, OSF_FX_Z_HARD_MAX, true},                /* z_fit_max */
+    {OSF_Q_SPEED, OSF_FX_V_I_MIN, OSF_FX_V_I_MAX, false},
+    {OSF_Q_SPEED, OSF_FX_V_I_MIN, OSF_FX_V_I_MAX, false},
+    {OSF_Q_DENSITY, OSF_FX_RHO_MIN, OSF_FX_RHO_MAX, false},
+    {OSF_Q_DENSITY, OSF_FX_RHO_MIN, OSF_FX_RHO_MAX, false},
+    {OSF_Q_ANGLE, 0, OSF_FX_GAMMA_MAX, false},
+};
+
+/* Profile fields, in osf_field order from OSF_FIELD_H. */
+static const fx_range profile_range[OSF_IMAGE_PROFILE_F64] = {
+    {OSF_Q_H, OSF_FX_H_MIN, OSF_FX_H_MAX, false},
+    {OSF_Q_D_REF, OSF_FX_D_REF_MIN, OSF_FX_D_REF_MAX, false},
+    {OSF_Q_S, OSF_FX_S_MIN, OSF_FX_S_MAX, false},
+    {OSF_Q_N_FILL, OSF_FX_N_FILL_MIN, OSF_FX_N_FILL_MAX, false},
+    {OSF_Q_I, OSF_FX_I_MIN, OSF_FX_I_MAX, false},
+    {OSF_Q_C_Z, OSF_FX_C_Z_MIN, OSF_FX_C_Z_MAX, false},
+    {OSF_Q_S, 0, OSF_FX_S_MAX, false},                       /* s_fb */
+    {OSF_Q_I, 0, OSF_FX_I_MAX, false},                       /* i_fb */
+    {OSF_Q_RATIO, 0, OSF_FX_R_M_MAX, true},                  /* r_m_test */
+    {OSF_Q_SPEED, OSF_FX_V_I_MIN, OSF_FX_V_I_MAX, false},    /* v_i_test */
+    {OSF_Q_C_K_TEST, 0, OSF_FX_C_K_MAX, true},               /* c_k_test */
+    {OSF_Q_COS, 0, OSF_FX_ONE_Q30, false},                   /* cos_gamma_test */
+    {OSF_Q_S, 0, OSF_FX_S_MAX, true},                        /* sqrt_s */
+    {OSF_FX_S_1P5_Q, 0, OSF_FX_S_1P5_MAX, true},             /* s_1p5 */
+    {OSF_Q_K_CK, OSF_FX_CK_PRE_MIN, OSF_FX_C_K_MAX, false},  /* ck_prefactor */
+    {OSF_FX_HN_Q, 0, OSF_FX_HN_MAX, true},                   /* hn */
+};
+
+/* Decode one binary64 field to its Q and range-check it there. */
+static osf_status field(const uint8_t *f64, uint32_t i, const fx_range *r, int32_t *out)
+{
+    int64_t v = 0;
+    bool ok;
+    osf_fxd d = osf__fx_decode(osf__rd_u64(f64 + 8u * i), r->q, &v);
+    if (d == OSF_FXD_NOT_FINITE) {
+        return OSF_E_FIELD_NOT_FINITE;
+    }
+    if (d != OSF_FXD_OK) {
+        return OSF_E_FIELD_RANGE;
+    }
+    ok = r->lo_open ? (v > (int64_t)r->lo) : (v >= (int64_t)r->lo);
+    if (!ok || v > (int64_t)r->hi) {
+        return OSF_E_FIELD_RANGE;
+    }
+    *out = (int32_t)v; /* lo <= v <= hi: fits */
+    return OSF_OK;
+}
+
+/* Wide value of field i of a block of binary64 fields (already checked finite). */
+static osf_fxw wide(const uint8_t *f64, uint32_t i)
+{
+    return osf__fxw_from_f64(osf__rd_u64(f64 + 8u * i));
+}
+
+static bool close_rel(osf_fxw a, osf_fxw b)
+{
+    return osf__fxw_close(a, b, OSF_FX_RTOL_LOG2);
+}
+
+/* A wide value rounded to Q q; false if it does not fit int32 (the callers bound it). */
+static bool narrow(osf_fxw a, uint32_t q, int32_t *out)
+{
+    int64_t v = 0;
+    if (!osf__fxw_to_q(a, q, &v) || v > INT32_MAX || v < INT32_MIN) {
+        return false;
+    }
+    *out = (int32_t)v;
+    return true;
+}
+
+osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *bad)
+{
+    int32_t v[H_F64_COUNT];
+    uint32_t i;
+
+    for (i = 0u; i < H_F64_COUNT; i++) {
+        osf_status st = field(f64, i, &header_range[i], &v[i]);
+        if (st != OSF_OK) {
+            *bad = (osf_field)((uint32_t)OSF_FIELD_G + i);
+            return st;
+        }
+    }
+    t->g = v[0];
+    t->mass = v[1];
+    t->inv_mass = v[2];
+    t->rm_cutoff = v[3];
+    t->rm_lo = 0; /* osf__load_rm_range: factors x the tested range */
+    t->rm_hi = 0;
+    t->z_fit_min = v[6];
+    t->z_fit_max = v[7];
+    t->v_i_min = v[8];
+    t->v_i_max = v[9];
+    t->rho_min = v[10];
+    t->rho_max = v[11];
+    t->gamma_max = v[12];
+    if (!close_rel(osf__fxw_mul(wide(f64, 1u), wide(f64, 2u)), osf__fxw_from_q(1, 0u))) {
+        *bad = OSF_FIELD_INV_MASS;
+        return OSF_E_FIELD_DERIVED;
+    }
+    if (!(t->v_i_min < t->v_i_max)) {
+        *bad = OSF_FIELD_V_I_MAX;
+        return OSF_E_FIELD_RANGE;
+    }
+    if (!(t->rho_min < t->rho_max)) {
+        *bad = OSF_FIELD_RHO_MAX;
+        return OSF_E_FIELD_RANGE;
+    }
+    return OSF_OK;
+}
+
+/* Indices of the header and profile binary64 fields used below. */
+enum { HG = 0, HINV_MASS = 2, HV_MIN = 8, HV_MAX = 9, HRHO_MIN = 10, HRHO_MAX = 11 };
+enum {
+    PH = 0, PD_REF = 1, PS = 2, PN_FILL = 3, PI_CHUTE = 4, PC_Z = 5, PS_FB = 6, PI_FB = 7,
+    PSQRT_S = 12, PS_1P5 = 13, PCK_PRE = 14, PHN = 15
+};
+
+/*
+ * Derived constants and the envelope, all in wide values (no overflow, 2^-62 relative):
+ * consistency of sqrt_s, s_1p5, hn, ck_prefactor with their sources (as the double kind),
+ * then the fixed-only bounds of the range table: k_zc = hn C_z <= 64, k_rm1 = rho_max
+ * s_1p5 / m <= 10 and k_zr1 = k_zc k_rm1 <= 16; then Z at the two corners of the
+ * envelope inside [-2, 1.2] (Z rises with rho and V_i, falls with cos gamma):
+ *   z_hi = k_zr1 - k_zg1 cos(gamma_max) (v_i_min / v_i_max)^2,  z_lo = k_zr1 rho_min /
+ *   rho_max - k_zg1, which also bounds k_zg1 <= 18.
+ */
+osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
+                                    const osf_table *t, osf_profile *p, osf_field *bad)
+{
+    int32_t v[OSF_IMAGE_PROFILE_F64];
+    osf_fxw s, sqrt_s, s_1p5, hn, k_zc, k_rm1, k_zr1, k_zg1, ref, cosg, r, z;
+    uint32_t i;
+
+    for (i = 0u; i < OSF_IMAGE_PROFILE_F64; i++) {
+        osf_status st = field(f64, i, &profile_range[i], &v[i]);
+        if (st != OSF_OK) {
+            *bad = (osf_field)((uint32_t)OSF_FIELD_H + i);
+            return st;
+        }
+    }
+    p->h = v[0];
+    p->d_ref = v[1];
+    p->s = v[2];
+    p->n_fill = v[3];
+    p->i_chute = v[4];
+    p->c_z = v[5];
+    p->s_fb = v[6];
+    p->i_fb = v[7];
+    p->r_m_test = v[8];
+    p->v_i_test = v[9];
+    p->c_k_test = v[10];
+    p->cos_gamma_test = v[11];
+
+    s = wide(f64, PS);
+    sqrt_s = wide(f64, PSQRT_S);
+    s_1p5 = wide(f64, PS_1P5);
+    hn = wide(f64, PHN);
+    if (!close_rel(osf__fxw_mul(sqrt_s, sqrt_s), s)) {
+        *bad = OSF_FIELD_SQRT_S;
+        return OSF_E_FIELD_DERIVED;
+    }
+    if (!close_rel(s_1p5, osf__fxw_mul(s, sqrt_s))) {
+        *bad = OSF_FIELD_S_1P5;
+        return OSF_E_FIELD_DERIVED;
+    }
+    if (!close_rel(hn, osf__fxw_mul(wide(f64, PH), wide(f64, PN_FILL)))) {
+        *bad = OSF_FIELD_HN;
+        return OSF_E_FIELD_DERIVED;
+    }
+    /* (2 sqrt(S) / D_ref - S_fb I_fb / S) C_z / I_chute */
+    ref = osf__fxw_div(sqrt_s, wide(f64, PD_REF));
+    ref.e += 1; /* x 2, exact (a zero mantissa stays zero) */
+    ref = osf__fxw_sub(ref, osf__fxw_div(osf__fxw_mul(wide(f64, PS_FB), wide(f64, PI_FB)), s));
+    ref = osf__fxw_div(osf__fxw_mul(ref, wide(f64, PC_Z)), wide(f64, PI_CHUTE));
+    if (!close_rel(wide(f64, PCK_PRE), ref)) {
+        *bad = OSF_FIELD_CK_PREFACTOR;
+        return OSF_E_FIELD_DERIVED;
+    }
+
+    /* fixed-only bounds (range table) */
+    k_zc = osf__fxw_mul(hn, wide(f64, PC_Z));
+    if (!narrow(k_zc, OSF_Q_K_ZC, &p->k_zc) || p->k_zc > OSF_FX_K_ZC_MAX) {
+        *bad = OSF_FIELD_HN;
+        return OSF_E_FIELD_RANGE;
+    }
+    k_rm1 = osf__fxw_mul(osf__fxw_mul(s_1p5, wide(hdr_f64, HINV_MASS)), wide(hdr_f64, HRHO_MAX));
+    k_zr1 = osf__fxw_mul(k_zc, k_rm1);
+    if (!narrow(k_rm1, OSF_FXQ_K_RM1, &p->k_rm1) || p->k_rm1 > OSF_FX_R_M_MAX ||
+        !narrow(k_zr1, OSF_FXQ_K_ZR1, &p->k_zr1) || p->k_zr1 > OSF_FX_K_ZR1_MAX) {
+        return OSF_E_ENVELOPE_Z; /* *bad stays OSF_FIELD_NONE */
+    }
+
+    /* k_zg1 = H n_fill g D_ref / v_i_min^2 */
+    k_zg1 = osf__fxw_mul(osf__fxw_mul(hn, wide(hdr_f64, HG)), wide(f64, PD_REF));
+    k_zg1 = osf__fxw_div(k_zg1, osf__fxw_mul(wide(hdr_f64, HV_MIN), wide(hdr_f64, HV_MIN)));
+
+    /* envelope corners */
+    cosg = osf__fxw_from_q(osf__fx_cos_q30(t->gamma_max), OSF_FXQ_UNIT);
+    r = osf__fxw_div(wide(hdr_f64, HV_MIN), wide(hdr_f64, HV_MAX));
+    z = osf__fxw_sub(k_zr1, osf__fxw_mul(osf__fxw_mul(k_zg1, cosg), osf__fxw_mul(r, r)));
+    if (osf__fxw_cmp(z, osf__fxw_from_q(OSF_FX_Z_HARD_MAX, OSF_Q_RATIO)) > 0) {
+        return OSF_E_ENVELOPE_Z;
+    }
+    r = osf__fxw_div(wide(hdr_f64, HRHO_MIN), wide(hdr_f64, HRHO_MAX));
+    z = osf__fxw_sub(osf__fxw_mul(k_zr1, r), k_zg1);
+    if (osf__fxw_cmp(z, osf__fxw_from_q(OSF_FX_Z_HARD_MIN, OSF_Q_RATIO)) < 0) {
+        return OSF_E_ENVELOPE_Z;
+    }
+    if (!narrow(k_zg1, OSF_FXQ_K_ZG1, &p->k_zg1)) {
+        return OSF_E_ENVELOPE_Z; /* unreachable: z_lo >= -2 bounds k_zg1 by 18 */
+    }
+    p->k_ck = v[PCK_PRE];
+    p->k_f = v[PS]; /* S in Q20 is S / 2 in Q21: the same integer */
+    return OSF_OK;
+}
+
+/*
+ * rm_lo / rm_hi = the header's factors x the lowest / highest tested R_m (Q26). Scaling
+ * and overflow: wide product, rounded to Q26; rm_hi may reach 100 x 10 = 1000, beyond
+ * Q26's 32: saturated at INT32_MAX, which every R_m (<= 10) stays below, so the
+ * extrapolation flag is the same as with the exact value.
+ */
+void osf__load_rm_range(const uint8_t *f64, osf_table *t)
+{
+    int32_t rm_min = t->profile[0].r_m_test;
+    int32_t rm_max = rm_min;
+    int64_t v = 0;
+    uint32_t i;
+    for (i = 1u; i < t->count; i++) {
+        int32_t x = t->profile[i].r_m_test;
+        rm_min = (x < rm_min) ? x : rm_min;
+        rm_max = (x > rm_max) ? x : rm_max;
+    }
+    /* factor <= 1 and rm_min <= 10: fits */
+    (void)osf__fxw_to_q(osf__fxw_mul(wide(f64, 4u), osf__fxw_from_q(rm_min, OSF_Q_RATIO)),
+                        OSF_Q_RATIO, &v);
+    t->rm_lo = (int32_t)v;
+    v = INT32_MAX;
+    if (!osf__fxw_to_q(osf__fxw_mul(wide(f64, 5u), osf__fxw_from_q(rm_max, OSF_Q_RATIO)),
+                       OSF_Q_RATIO, &v) || v > INT32_MAX) {
+        v = INT32_MAX;
+    }
+    t->rm_hi = (int32_t)v;
+}
+
+#else
+typedef int osf__table_fixed_unused; /* other kinds: osf_table.c */
+#endif
