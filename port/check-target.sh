@@ -1,0 +1,27 @@
+#!/bin/sh
+# check-target.sh KEY DIR BUDGETS LOG... - one target's verdict for make test: the suite
+# logs (already passed, see run-suite.sh) counted, the module-alone link (bare metal) and
+# the budgets (check-budgets.awk). Appends "passed failed" to build/test-summary.
+set -u
+key=$1 dir=$2 budgets=$3
+shift 3
+pass=0 fail=0
+for log in "$@"; do
+    line=$(grep -E '^[A-Za-z0-9_.-]+: [0-9]+ passed, [0-9]+ failed$' "$log" | tail -n 1)
+    p=$(echo "$line" | sed -E 's/.*: ([0-9]+) passed, ([0-9]+) failed/\1/')
+    f=$(echo "$line" | sed -E 's/.*: ([0-9]+) passed, ([0-9]+) failed/\2/')
+    pass=$((pass + ${p:-0})); fail=$((fail + ${f:-1}))
+done
+if [ -f "$dir/fsw-alone.elf" ]; then
+    echo "[$key] fsw links alone with -nostdlib (no libc, libm, libgcc)"
+    pass=$((pass + 1))
+fi
+out=$(awk -v key="$key" -f port/check-budgets.awk "$budgets" "$dir/bench.txt")
+echo "$out" | grep -v '^checks ' | sed "s/^/[$key]/"
+bp=$(echo "$out" | awk '$1 == "checks" { print $2 }')
+bf=$(echo "$out" | awk '$1 == "checks" { print $3 }')
+pass=$((pass + ${bp:-0})); fail=$((fail + ${bf:-1}))
+mkdir -p build
+echo "$pass $fail" >> build/test-summary
+echo "[$key] target checks: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]

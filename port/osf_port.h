@@ -1,0 +1,35 @@
+/*
+ * osf_port.h - what differs per target for the test harness and the bench (not for fsw/,
+ * which needs nothing from a port).
+ *
+ *   osf_port_counter_init / osf_port_counter: a free-running 32-bit counter to time code
+ *   on hardware. Cortex-M3/M4: DWT CYCCNT (core cycles). RISC-V: mcycle (machine mode).
+ *   PowerPC: the time base (mftb). Host: nanoseconds of CLOCK_MONOTONIC.
+ *   osf_port_counter_unit names what it counts. Under QEMU the DWT is not modelled (reads
+ *   0) and mcycle follows -icount, so the budgets use exact instruction traces instead
+ *   (port/port.mk); on a board this hook gives cycles, wait states and all.
+ *
+ *   OSF_PORT_SP(): the current stack pointer, for the stack high-water cross-check.
+ */
+#ifndef OSF_PORT_H
+#define OSF_PORT_H
+
+#include <stdint.h>
+
+void osf_port_counter_init(void);
+uint32_t osf_port_counter(void);
+extern const char osf_port_counter_unit[];
+
+#if defined(__arm__)
+#define OSF_PORT_SP(sp) __asm__ volatile("mov %0, sp" : "=r"(sp))
+#elif defined(__riscv)
+#define OSF_PORT_SP(sp) __asm__ volatile("mv %0, sp" : "=r"(sp))
+#elif defined(__powerpc__)
+#define OSF_PORT_SP(sp) __asm__ volatile("mr %0, 1" : "=r"(sp))
+#elif defined(__x86_64__)
+#define OSF_PORT_SP(sp) __asm__ volatile("mov %%rsp, %0" : "=r"(sp))
+#else
+#error "osf_port.h: no stack-pointer read for this architecture"
+#endif
+
+#endif /* OSF_PORT_H */

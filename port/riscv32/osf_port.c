@@ -1,0 +1,18 @@
+/*
+ * RISC-V port (machine mode, as QEMU virt runs with -bios none): mcycle, low 32 bits.
+ * Under QEMU with -icount shift=0 mcycle advances one per retired instruction.
+ */
+#include "osf_port.h"
+
+const char osf_port_counter_unit[] = "cycles (mcycle)";
+
+void osf_port_counter_init(void)
+{
+}
+
+uint32_t osf_port_counter(void)
+{
+    uint32_t c;
+    __asm__ volatile("csrr %0, mcycle" : "=r"(c));
+    return c;
+}

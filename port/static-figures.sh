@@ -1,0 +1,30 @@
+#!/bin/sh
+# static-figures.sh TOOLPREFIX KEY OBJ... - the module's static figures for one target:
+#   KEY.stack_bytes_<entry>  worst-case stack of osf_predict, osf_table_load, osf_profile_at
+#                            over the gcc -fcallgraph-info=su call graph (port/stack.awk);
+#                            "unbounded" when the module calls code outside itself (a
+#                            libgcc helper's frame is not in the graph, and gcc leaves some
+#                            library calls out of it), with the names on stderr
+#   KEY.code_bytes           .text + .rodata (+ .srodata) of the objects
+#   KEY.data_bytes           .data + .bss (+ .sdata, .sbss)
+set -u
+tool=$1 key=$2
+shift 2
+ci=$(for o in "$@"; do echo "${o%.o}.ci"; done)
+defined=$("${tool}nm" --defined-only "$@" | awk 'NF == 3 { print $3 }' | sort -u)
+external=$("${tool}nm" -u "$@" | awk '$1 == "U" { print $2 }' | sort -u | while read -r s; do
+    echo "$defined" | grep -qx "$s" || echo "$s"; done | tr '\n' ' ')
+if [ -n "$external" ]; then
+    echo "$key: fsw calls outside itself: $external" >&2
+fi
+# shellcheck disable=SC2086 # one argument per call-graph file
+awk -v roots="osf_predict osf_table_load osf_profile_at" -f port/stack.awk $ci 2>&1 |
+    awk -v k="$key" -v ext="$external" '{
+        n = $1; sub(/^osf_/, "", n); sub(/^table_load$/, "load", n)
+        v = (ext != "" || $2 == "unbounded") ? "unbounded" : $2
+        print k ".stack_bytes_" n " " v
+    }'
+"${tool}size" -A "$@" | awk -v k="$key" '
+    $1 ~ /^\.(text|rodata|srodata)/ { c += $2 }
+    $1 ~ /^\.(s?data|s?bss)/ { d += $2 }
+    END { print k ".code_bytes " c; print k ".data_bytes " d }'
