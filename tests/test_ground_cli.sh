@@ -1,0 +1,71 @@
+#!/bin/sh
+# test_ground_cli - osf-sim -> osf-trace -> osf-tablegen -> osf-sim --table through the
+# command lines, and osf-trace's refusals (exit 2, message, nothing written).
+# Usage: test_ground_cli.sh SAN_BIN SCRATCH_DIR
+set -u
+bin=$1 d=$2
+pass=0 fail=0
+rm -rf "$d"; mkdir -p "$d"
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL test_ground_cli: $*"; }
+check() { if eval "$1"; then ok; else bad "$2"; fi; }
+
+# 1. a simulated mains drop, in US units, through osf-trace and osf-tablegen
+"$bin/osf-sim" --stage mains --units us --trace "$d/m.csv" --meta "$d/mm.csv" \
+    --truth "$d/mt.csv" > "$d/sim.out" 2>&1
+check '[ $? -eq 0 ] && [ -s "$d/m.csv" ] && [ -s "$d/mm.csv" ]' "osf-sim wrote trace + meta"
+"$bin/osf-trace" --trace "$d/m.csv" --meta "$d/mm.csv" --units us --out "$d/ms.csv" \
+    --report "$d/mr.csv" 2> "$d/trace.err"
+check '[ $? -eq 0 ]' "osf-trace on a simulated drop: $(cat "$d/trace.err")"
+check 'head -n 1 "$d/ms.csv" | grep -qx "test,member,h,d_ref,v_i,r_m,n_fill,scd_steady,c_k,i_chute,scd_forebody,i_forebody,cos_gamma"' \
+    "summary header is osf-tablegen's"
+check '[ $(wc -l < "$d/ms.csv") -eq 4 ]' "one summary row per member"
+check 'head -n 1 "$d/mr.csv" | grep -q "i_chute_eq14,i_chute_eq15"' "report has both integrals"
+# the US summary: d_ref in ft (22.9 ft), v_i in ft/s (about 273)
+check 'awk -F, "NR > 1 && (\$4 < 22.8 || \$4 > 23.0 || \$5 < 265 || \$5 > 280) { exit 1 }" "$d/ms.csv"' \
+    "US summary in ft and ft/s"
+# n_fill in the summary matches the simulator's own record within 1 %
+check 'awk -F, "FNR == 1 { next } FILENAME == ARGV[1] { n[\$2] = \$7; next } { r = n[\$2] / \$11; if (r < 0.99 || r > 1.01) exit 1 }" "$d/ms.csv" "$d/mt.csv"' \
+    "n_fill within 1 % of the simulator's"
+"$bin/osf-tablegen" --drops "$d/ms.csv" --units us --stage mains --total-mass 621.6 \
+    --members 3 --v-i-range 100,1000 --rho-range 0.0002,0.0025 --gamma-max 1.5707963267948966 \
+    --report "$d/rep.csv" --table "$d/m.osft" --quiet > "$d/tg.out" 2>&1
+check '[ $? -eq 0 ] && [ -s "$d/m.osft" ]' "osf-tablegen accepts the summary: $(cat "$d/tg.out")"
+check 'awk -F, "NR > 1 && \$7 != 0 { exit 1 }" "$d/rep.csv"' "no unreliable reconstruction"
+# 2. closed loop at the drop's own conditions: the prediction reproduces the simulated
+#    peak (each profile reproduces its own test point within the 5 % reliability bound;
+#    residual: V at line stretch vs V_i after the snatch, equal vs Eq. 3 shares)
+"$bin/osf-sim" --stage mains --table "$d/m.osft" > "$d/cl.out" 2>&1
+check '[ $? -eq 0 ]' "osf-sim --table: $(cat "$d/cl.out")"
+check 'awk -F, "NR > 1 { n++; e = \$11 < 0 ? -\$11 : \$11; if (\$11 == \"\" || e > 0.05) exit 1 } END { exit n != 3 }" "$d/cl.out"' \
+    "closed loop at the test point: |error| <= 5 % for every member ($(tr '\n' ' ' < "$d/cl.out"))"
+
+# 3. refusals: exit 2, message names file:line:column, nothing written
+bad_trace() { # name, awk program transforming the good trace, expected message
+    awk "$2" "$d/m.csv" > "$d/bad_$1.csv"
+    rm -f "$d/out_$1.csv"
+    "$bin/osf-trace" --trace "$d/bad_$1.csv" --meta "$d/mm.csv" --units us \
+        --out "$d/out_$1.csv" 2> "$d/err_$1"
+    rc=$? n=$1 want=$3
+    check '[ $rc -eq 2 ]' "$n: exit $rc, expected 2"
+    check 'grep -q "$want" "$d/err_$n"' "$n: message '$(cat "$d/err_$n")' lacks '$want'"
+    check '[ ! -e "$d/out_$n.csv" ] && [ -z "$(ls "$d" | grep "out_$n.csv.tmp")" ]' \
+        "$n: nothing written"
+}
+bad_trace nonmono 'NR == 40 { $0 = "0.001" substr($0, index($0, ",")) } { print }' "bad_nonmono.csv:40:1: column 't'"
+bad_trace nocol 'NR == 1 { sub(/,f_SN2/, ",f_XX") } { print }' "missing column 'f_SN2'"
+bad_trace short 'NR <= 15 { print }' "too short"
+bad_trace nopeak 'NR <= 400 { print }' "too short after peak\|no detectable peak"
+# wrong units: an SI trace read as US
+"$bin/osf-sim" --stage drogues --trace "$d/d.csv" --meta "$d/dm.csv" > /dev/null 2>&1
+"$bin/osf-trace" --trace "$d/d.csv" --meta "$d/dm.csv" --units us --out "$d/dx.csv" 2> "$d/err_units"
+check '[ $? -eq 2 ] && grep -q "wrong --units" "$d/err_units" && [ ! -e "$d/dx.csv" ]' \
+    "SI trace read as US refused"
+"$bin/osf-trace" --trace "$d/d.csv" --meta "$d/dm.csv" --units si > /dev/null 2>&1
+check '[ $? -eq 2 ]' "missing --out refused"
+# an existing output is not clobbered by a failed run
+echo keep > "$d/keep.csv"
+"$bin/osf-trace" --trace "$d/bad_short.csv" --meta "$d/mm.csv" --units us --out "$d/keep.csv" 2>/dev/null
+check '[ "$(cat "$d/keep.csv")" = keep ]' "failed run leaves the old output intact"
+echo "test_ground_cli: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
