@@ -17,30 +17,24 @@
  *  rho                          i32 Q30    0.01       1.6        1.25      API
  *  gamma                        i32 Q30    0          pi/2       1.27      API
  *  R_m (osf_profile_at)         i32 Q26    >0         10         3.2       API
- *  ---- table fields (decoded, range-checked in their own Q) ---------------------------
- *  g                            i32 Q26    0.5        30         1.07
- *  mass                         i32 Q14    1          1e5        1.31
- *  inv_mass                     i32 Q30    1e-5       1          2
- *  rm_cutoff, r_m_test          i32 Q26    >0         10         3.2
- *  rm_ext_lo (factor)           i32 Q30    >0         1          2
- *  rm_ext_hi (factor)           i32 Q24    1          100        1.28
- *  z_fit_min / z_fit_max        i32 Q26    -2 / >0    0 / 1.2    16
- *  v_i_min/max, v_i_test        i32 Q22    5          400        1.28
+ *  ---- table fields: osf_param, i64 Q40 (LSB 9.1e-13, max 8.4e6: headroom >= 84, but
+ *       2.1 for s_1p5), decoded and range-checked in Q40 ----------------------------
+ *  g                            i64 Q40    0.5        30
+ *  mass                         i64 Q40    1          1e5        84
+ *  inv_mass                     i64 Q40    1e-5       1
+ *  rm_cutoff, r_m_test          i64 Q40    >0         10
+ *  rm_ext_lo / rm_ext_hi        i64 Q40    >0 / 1     1 / 100
+ *  rm_lo / rm_hi (derived)      i64 Q40    >0         1000
+ *  z_fit_min / z_fit_max        i64 Q40    -2 / >0    0 / 1.2
+ *  H, D_ref, n_fill             i64 Q40    0.1, 0.1, 0.5    5, 100, 100
+ *  S, S_fb                      i64 Q40    0.1 * / 0  2000
+ *  I_chute / I_fb, C_z          i64 Q40    0.05 / 0, 0.01   2, 5
+ *  v_i_test, c_k_test, cos      i64 Q40    5, >0, 0   400, 5, 1
+ *  sqrt_s, s_1p5, hn (checked)  i64 Q40    >0         2000, 4e6, 500   2.1 (s_1p5)
+ *  ck_prefactor                 i64 Q40    0.01 *     5
+ *  v_i_min/max                  i32 Q22    5          400        1.28
  *  rho_min/max                  i32 Q30    0.01       1.6        1.25
  *  gamma_max                    i32 Q30    0          pi/2       1.27
- *  H                            i32 Q28    0.1        5          1.6
- *  D_ref                        i32 Q24    0.1        100        1.28
- *  S                            i32 Q20    0.1 *      2000       1.024
- *  S_fb                         i32 Q20    0          2000       1.024
- *  n_fill                       i32 Q24    0.5        100        1.28
- *  I_chute / I_fb               i32 Q29    0.05 / 0   2          2
- *  C_z                          i32 Q28    0.01       5          1.6
- *  c_k_test                     i32 Q28    >0         5          1.6
- *  cos_gamma_test               i32 Q30    0          1          2
- *  sqrt_s (checked only)        i32 Q20    >0         2000       1.024
- *  s_1p5 (checked only)         i32 Q8     >0         4e6        2.1
- *  ck_prefactor                 i32 Q28    0.01 *     5          1.6
- *  hn (checked only)            i32 Q22    >0         500        1.024
  *  ---- kernel constants, per profile (derived at load in osf_fxw, rounded once) -------
  *  k_rm1 = rho_max S^1.5 / m    i32 Q26    >0         10 *       3.2
  *  k_zc  = H n_fill C_z         i32 Q24    >0         64 *       2
@@ -81,7 +75,7 @@
  * with OSF_E_FIELD_RANGE on the field, when S < 0.1 m^2 or ck_prefactor < 0.01 (the
  * relative resolution of F_max and C_k would exceed 1e-5) or H n_fill C_z > 64 (field hn),
  * and with OSF_E_ENVELOPE_Z when, at rho_max, R_m > 10 or the C_z term of Z exceeds 16.
- * Field ranges are compared after rounding to the field's Q.
+ * Field ranges are compared after rounding to the field's Q (Q40 for table parameters).
  */
 #ifndef OSF_FIXED_H
 #define OSF_FIXED_H
@@ -106,41 +100,45 @@
 
 /* ---- Validator limits, each = round(limit x 2^Q) of osf_config.h (or the fixed-only
  *      limit of the range table); tests/test_kinds_range.c checks every one. ---- */
-#define OSF_FX_G_MIN 33554432             /* 0.5, Q26 */
-#define OSF_FX_G_MAX 2013265920           /* 30, Q26 */
-#define OSF_FX_MASS_MIN 16384             /* 1 kg, Q14 */
-#define OSF_FX_MASS_MAX 1638400000        /* 1e5 kg, Q14 */
-#define OSF_FX_INV_MASS_MIN 10737         /* 1e-5, Q30 */
-#define OSF_FX_INV_MASS_MAX 1073741824    /* 1, Q30 */
-#define OSF_FX_R_M_MAX 671088640          /* OSF_LIM_R_M_MAX 10, Q26 */
-#define OSF_FX_ONE_Q30 1073741824         /* 1, Q30 */
-#define OSF_FX_ONE_Q24 16777216           /* 1, Q24 */
-#define OSF_FX_RM_EXT_HI_MAX 1677721600   /* 100, Q24 */
-#define OSF_FX_Z_HARD_MIN (-134217728)    /* -2, Q26 */
-#define OSF_FX_Z_HARD_MAX 80530637        /* 1.2, Q26 */
+/* table parameters, Q40 */
+#define OSF_FX_P_G_MIN INT64_C(549755813888)              /* 0.5 */
+#define OSF_FX_P_G_MAX INT64_C(32985348833280)            /* 30 */
+#define OSF_FX_P_MASS_MIN INT64_C(1099511627776)          /* 1 kg */
+#define OSF_FX_P_MASS_MAX INT64_C(109951162777600000)     /* 1e5 kg */
+#define OSF_FX_P_INV_MASS_MIN INT64_C(10995116)           /* 1e-5 */
+#define OSF_FX_P_ONE INT64_C(1099511627776)               /* 1 (inv_mass, rm_ext, cos) */
+#define OSF_FX_P_R_M_MAX INT64_C(10995116277760)          /* OSF_LIM_R_M_MAX = 10 */
+#define OSF_FX_P_RM_EXT_HI_MAX INT64_C(109951162777600)   /* 100 */
+#define OSF_FX_P_Z_HARD_MIN INT64_C(-2199023255552)       /* -2 */
+#define OSF_FX_P_Z_HARD_MAX INT64_C(1319413953331)        /* 1.2 */
+#define OSF_FX_P_V_I_MIN INT64_C(5497558138880)           /* 5 m/s */
+#define OSF_FX_P_V_I_MAX INT64_C(439804651110400)         /* 400 m/s */
+#define OSF_FX_P_H_MIN INT64_C(109951162778)              /* 0.1 */
+#define OSF_FX_P_H_MAX INT64_C(5497558138880)             /* 5 */
+#define OSF_FX_P_D_REF_MIN INT64_C(109951162778)          /* 0.1 m */
+#define OSF_FX_P_D_REF_MAX INT64_C(109951162777600)       /* 100 m */
+#define OSF_FX_P_S_MIN INT64_C(109951162778)              /* 0.1 m^2 (fixed-only; double 0.01) */
+#define OSF_FX_P_S_MAX INT64_C(2199023255552000)          /* 2000 m^2 (also S_fb, sqrt_s) */
+#define OSF_FX_P_N_FILL_MIN INT64_C(549755813888)         /* 0.5 */
+#define OSF_FX_P_N_FILL_MAX INT64_C(109951162777600)      /* 100 */
+#define OSF_FX_P_I_MIN INT64_C(54975581389)               /* 0.05 */
+#define OSF_FX_P_I_MAX INT64_C(2199023255552)             /* 2 */
+#define OSF_FX_P_C_Z_MIN INT64_C(10995116278)             /* 0.01 */
+#define OSF_FX_P_C_Z_MAX INT64_C(5497558138880)           /* 5 */
+#define OSF_FX_P_C_K_MAX INT64_C(5497558138880)           /* 5 (c_k_test, ck_prefactor) */
+#define OSF_FX_P_CK_PRE_MIN INT64_C(10995116278)          /* 0.01 (fixed-only; double > 0) */
+#define OSF_FX_P_S_1P5_MAX INT64_C(4398046511104000000)   /* 4e6 = S_max^2, as double */
+#define OSF_FX_P_HN_MAX INT64_C(549755813888000)          /* 500 = H_max n_fill_max */
+/* inputs and per-call values */
 #define OSF_FX_V_I_MIN 20971520           /* 5 m/s, Q22 */
 #define OSF_FX_V_I_MAX 1677721600         /* 400 m/s, Q22 */
 #define OSF_FX_RHO_MIN 10737418           /* 0.01 kg/m^3, Q30 */
 #define OSF_FX_RHO_MAX 1717986918         /* 1.6 kg/m^3, Q30 */
 #define OSF_FX_GAMMA_MAX 1686629713       /* pi/2, Q30 */
-#define OSF_FX_H_MIN 26843546             /* 0.1, Q28 */
-#define OSF_FX_H_MAX 1342177280           /* 5, Q28 */
-#define OSF_FX_D_REF_MIN 1677722          /* 0.1 m, Q24 */
-#define OSF_FX_D_REF_MAX 1677721600       /* 100 m, Q24 */
-#define OSF_FX_S_MIN 104858               /* 0.1 m^2, Q20 (fixed-only; double: 0.01) */
-#define OSF_FX_S_MAX 2097152000           /* 2000 m^2, Q20 (also S_fb, sqrt_s) */
-#define OSF_FX_N_FILL_MIN 8388608         /* 0.5, Q24 */
-#define OSF_FX_N_FILL_MAX 1677721600      /* 100, Q24 */
-#define OSF_FX_I_MIN 26843546             /* 0.05, Q29 */
-#define OSF_FX_I_MAX 1073741824           /* 2, Q29 */
-#define OSF_FX_C_Z_MIN 2684355            /* 0.01, Q28 */
-#define OSF_FX_C_Z_MAX 1342177280         /* 5, Q28 */
-#define OSF_FX_C_K_MAX 1342177280         /* 5, Q28 (c_k_test, ck_prefactor) */
-#define OSF_FX_CK_PRE_MIN 2684355         /* 0.01, Q28 (fixed-only; double: > 0) */
-#define OSF_FX_S_1P5_MAX 1024000000       /* 4e6 = S_max^2 (as the double check), Q8 */
-#define OSF_FX_HN_MAX 2097152000          /* 500 = H_max n_fill_max, Q22 */
-#define OSF_FX_S_1P5_Q 8
-#define OSF_FX_HN_Q 22
+#define OSF_FX_R_M_MAX 671088640          /* OSF_LIM_R_M_MAX 10, Q26 */
+#define OSF_FX_Z_HARD_MIN (-134217728)    /* -2, Q26 */
+#define OSF_FX_Z_HARD_MAX 80530637        /* 1.2, Q26 */
+#define OSF_FX_ONE_Q30 1073741824         /* 1, Q30 */
 /* Fixed-only bounds on kernel constants (range table rows marked *). */
 #define OSF_FX_K_ZC_MAX 1073741824        /* 64, Q24 */
 #define OSF_FX_K_ZR1_MAX 1073741824       /* 16, Q26 */

@@ -142,13 +142,17 @@ static int32_t j_of_z(int32_t z)
     return OSF_FX_ONE_Q28 + (int32_t)osf__fx_mul(z, p, OSF_Q_RATIO);
 }
 
+/* Flags: R_m and Z (Q26) widened exactly to the table parameters' Q40 (x 2^14). */
 static uint32_t flags_of(const osf_table *t, osf_ratio r_m, osf_ratio z)
 {
+    const int64_t scale = INT64_C(1) << (OSF_Q_PARAM - OSF_Q_RATIO);
+    int64_t r = (int64_t)r_m * scale;
+    int64_t zz = (int64_t)z * scale;
     uint32_t f = 0u;
-    f |= (r_m > t->rm_cutoff) ? OSF_FLAG_RM_ABOVE_CUTOFF : 0u;
-    f |= (r_m < t->rm_lo || r_m > t->rm_hi) ? OSF_FLAG_RM_EXTRAPOLATED : 0u;
-    f |= (z < t->z_fit_min) ? OSF_FLAG_Z_BELOW_FIT : 0u;
-    f |= (z >= t->z_fit_max) ? OSF_FLAG_Z_ABOVE_FIT : 0u;
+    f |= (r > t->rm_cutoff) ? OSF_FLAG_RM_ABOVE_CUTOFF : 0u;
+    f |= (r < t->rm_lo || r > t->rm_hi) ? OSF_FLAG_RM_EXTRAPOLATED : 0u;
+    f |= (zz < t->z_fit_min) ? OSF_FLAG_Z_BELOW_FIT : 0u;
+    f |= (zz >= t->z_fit_max) ? OSF_FLAG_Z_ABOVE_FIT : 0u;
     return f;
 }
 

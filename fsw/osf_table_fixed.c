@@ -13,21 +13,23 @@
 
 typedef struct {
     uint32_t q;   /* fractional bits the field is decoded to */
-    int32_t lo;   /* limits in that Q (osf_fixed.h) */
-    int32_t hi;
+    int64_t lo;   /* limits in that Q (osf_fixed.h) */
+    int64_t hi;
     bool lo_open; /* value must be > lo (else >= lo) */
 } fx_range;
 
+#define QP OSF_Q_PARAM
+
 /* Header fields, in osf_field order from OSF_FIELD_G. */
 static const fx_range header_range[H_F64_COUNT] = {
-    {OSF_Q_G, OSF_FX_G_MIN, OSF_FX_G_MAX, false},
-    {OSF_Q_MASS, OSF_FX_MASS_MIN, OSF_FX_MASS_MAX, false},
-    {OSF_Q_INV_MASS, OSF_FX_INV_MASS_MIN, OSF_FX_INV_MASS_MAX, false},
-    {OSF_Q_RATIO, 0, OSF_FX_R_M_MAX, true},                   /* rm_cutoff */
-    {30u, 0, OSF_FX_ONE_Q30, true},                           /* rm_ext_lo factor, Q30 */
-    {24u, OSF_FX_ONE_Q24, OSF_FX_RM_EXT_HI_MAX, false},       /* rm_ext_hi factor, Q24 */
-    {OSF_Q_RATIO, OSF_FX_Z_HARD_MIN, 0, false},               /* z_fit_min */
-    {OSF_Q_RATIO, 0, OSF_FX_Z_HARD_MAX, true},                /* z_fit_max */
+    {QP, OSF_FX_P_G_MIN, OSF_FX_P_G_MAX, false},
+    {QP, OSF_FX_P_MASS_MIN, OSF_FX_P_MASS_MAX, false},
+    {QP, OSF_FX_P_INV_MASS_MIN, OSF_FX_P_ONE, false},
+    {QP, 0, OSF_FX_P_R_M_MAX, true},                        /* rm_cutoff */
+    {QP, 0, OSF_FX_P_ONE, true},                            /* rm_ext_lo factor */
+    {QP, OSF_FX_P_ONE, OSF_FX_P_RM_EXT_HI_MAX, false},      /* rm_ext_hi factor */
+    {QP, OSF_FX_P_Z_HARD_MIN, 0, false},                    /* z_fit_min */
+    {QP, 0, OSF_FX_P_Z_HARD_MAX, true},                     /* z_fit_max */
     {OSF_Q_SPEED, OSF_FX_V_I_MIN, OSF_FX_V_I_MAX, false},
     {OSF_Q_SPEED, OSF_FX_V_I_MIN, OSF_FX_V_I_MAX, false},
     {OSF_Q_DENSITY, OSF_FX_RHO_MIN, OSF_FX_RHO_MAX, false},
@@ -37,26 +39,26 @@ static const fx_range header_range[H_F64_COUNT] = {
 
 /* Profile fields, in osf_field order from OSF_FIELD_H. */
 static const fx_range profile_range[OSF_IMAGE_PROFILE_F64] = {
-    {OSF_Q_H, OSF_FX_H_MIN, OSF_FX_H_MAX, false},
-    {OSF_Q_D_REF, OSF_FX_D_REF_MIN, OSF_FX_D_REF_MAX, false},
-    {OSF_Q_S, OSF_FX_S_MIN, OSF_FX_S_MAX, false},
-    {OSF_Q_N_FILL, OSF_FX_N_FILL_MIN, OSF_FX_N_FILL_MAX, false},
-    {OSF_Q_I, OSF_FX_I_MIN, OSF_FX_I_MAX, false},
-    {OSF_Q_C_Z, OSF_FX_C_Z_MIN, OSF_FX_C_Z_MAX, false},
-    {OSF_Q_S, 0, OSF_FX_S_MAX, false},                       /* s_fb */
-    {OSF_Q_I, 0, OSF_FX_I_MAX, false},                       /* i_fb */
-    {OSF_Q_RATIO, 0, OSF_FX_R_M_MAX, true},                  /* r_m_test */
-    {OSF_Q_SPEED, OSF_FX_V_I_MIN, OSF_FX_V_I_MAX, false},    /* v_i_test */
-    {OSF_Q_C_K_TEST, 0, OSF_FX_C_K_MAX, true},               /* c_k_test */
-    {OSF_Q_COS, 0, OSF_FX_ONE_Q30, false},                   /* cos_gamma_test */
-    {OSF_Q_S, 0, OSF_FX_S_MAX, true},                        /* sqrt_s */
-    {OSF_FX_S_1P5_Q, 0, OSF_FX_S_1P5_MAX, true},             /* s_1p5 */
-    {OSF_Q_K_CK, OSF_FX_CK_PRE_MIN, OSF_FX_C_K_MAX, false},  /* ck_prefactor */
-    {OSF_FX_HN_Q, 0, OSF_FX_HN_MAX, true},                   /* hn */
+    {QP, OSF_FX_P_H_MIN, OSF_FX_P_H_MAX, false},
+    {QP, OSF_FX_P_D_REF_MIN, OSF_FX_P_D_REF_MAX, false},
+    {QP, OSF_FX_P_S_MIN, OSF_FX_P_S_MAX, false},
+    {QP, OSF_FX_P_N_FILL_MIN, OSF_FX_P_N_FILL_MAX, false},
+    {QP, OSF_FX_P_I_MIN, OSF_FX_P_I_MAX, false},
+    {QP, OSF_FX_P_C_Z_MIN, OSF_FX_P_C_Z_MAX, false},
+    {QP, 0, OSF_FX_P_S_MAX, false},                         /* s_fb */
+    {QP, 0, OSF_FX_P_I_MAX, false},                         /* i_fb */
+    {QP, 0, OSF_FX_P_R_M_MAX, true},                        /* r_m_test */
+    {QP, OSF_FX_P_V_I_MIN, OSF_FX_P_V_I_MAX, false},        /* v_i_test */
+    {QP, 0, OSF_FX_P_C_K_MAX, true},                        /* c_k_test */
+    {QP, 0, OSF_FX_P_ONE, false},                           /* cos_gamma_test */
+    {QP, 0, OSF_FX_P_S_MAX, true},                          /* sqrt_s */
+    {QP, 0, OSF_FX_P_S_1P5_MAX, true},                      /* s_1p5 */
+    {QP, OSF_FX_P_CK_PRE_MIN, OSF_FX_P_C_K_MAX, false},     /* ck_prefactor */
+    {QP, 0, OSF_FX_P_HN_MAX, true},                         /* hn */
 };
 
 /* Decode one binary64 field to its Q and range-check it there. */
-static osf_status field(const uint8_t *f64, uint32_t i, const fx_range *r, int32_t *out)
+static osf_status field(const uint8_t *f64, uint32_t i, const fx_range *r, int64_t *out)
 {
     int64_t v = 0;
     bool ok;
@@ -67,11 +69,11 @@ static osf_status field(const uint8_t *f64, uint32_t i, const fx_range *r, int32
     if (d != OSF_FXD_OK) {
         return OSF_E_FIELD_RANGE;
     }
-    ok = r->lo_open ? (v > (int64_t)r->lo) : (v >= (int64_t)r->lo);
-    if (!ok || v > (int64_t)r->hi) {
+    ok = r->lo_open ? (v > r->lo) : (v >= r->lo);
+    if (!ok || v > r->hi) {
         return OSF_E_FIELD_RANGE;
     }
-    *out = (int32_t)v; /* lo <= v <= hi: fits */
+    *out = v;
     return OSF_OK;
 }
 
@@ -99,7 +101,7 @@ static bool narrow(osf_fxw a, uint32_t q, int32_t *out)
 
 osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *bad)
 {
-    int32_t v[H_F64_COUNT];
+    int64_t v[H_F64_COUNT];
     uint32_t i;
 
     for (i = 0u; i < H_F64_COUNT; i++) {
@@ -113,15 +115,15 @@ osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *
     t->mass = v[1];
     t->inv_mass = v[2];
     t->rm_cutoff = v[3];
-    t->rm_lo = 0; /* osf__load_rm_range: factors x the tested range */
-    t->rm_hi = 0;
+    t->rm_lo = v[4]; /* factors until osf__load_rm_range */
+    t->rm_hi = v[5];
     t->z_fit_min = v[6];
     t->z_fit_max = v[7];
-    t->v_i_min = v[8];
-    t->v_i_max = v[9];
-    t->rho_min = v[10];
-    t->rho_max = v[11];
-    t->gamma_max = v[12];
+    t->v_i_min = (osf_speed)v[8]; /* within their int32 limits */
+    t->v_i_max = (osf_speed)v[9];
+    t->rho_min = (osf_density)v[10];
+    t->rho_max = (osf_density)v[11];
+    t->gamma_max = (osf_angle)v[12];
     if (!close_rel(osf__fxw_mul(wide(f64, 1u), wide(f64, 2u)), osf__fxw_from_q(1, 0u))) {
         *bad = OSF_FIELD_INV_MASS;
         return OSF_E_FIELD_DERIVED;
@@ -156,7 +158,7 @@ enum {
 osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
                                     const osf_table *t, osf_profile *p, osf_field *bad)
 {
-    int32_t v[OSF_IMAGE_PROFILE_F64];
+    int64_t v[OSF_IMAGE_PROFILE_F64];
     osf_fxw s, sqrt_s, s_1p5, hn, k_zc, k_rm1, k_zr1, k_zg1, ref, cosg, r, z;
     uint32_t i;
 
@@ -238,38 +240,40 @@ osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
     if (!narrow(k_zg1, OSF_FXQ_K_ZG1, &p->k_zg1)) {
         return OSF_E_ENVELOPE_Z; /* unreachable: z_lo >= -2 bounds k_zg1 by 18 */
     }
-    p->k_ck = v[PCK_PRE];
-    p->k_f = v[PS]; /* S in Q20 is S / 2 in Q21: the same integer */
+    /* k_ck in [0.01, 5] and k_f = S / 2 in [0.05, 1000]: one rounding from binary64 */
+    s.e -= 1; /* S / 2, exact */
+    if (!narrow(wide(f64, PCK_PRE), OSF_Q_K_CK, &p->k_ck) || !narrow(s, OSF_Q_K_F, &p->k_f)) {
+        *bad = OSF_FIELD_S; /* unreachable: both bounded by their field ranges */
+        return OSF_E_FIELD_RANGE;
+    }
     return OSF_OK;
 }
 
 /*
- * rm_lo / rm_hi = the header's factors x the lowest / highest tested R_m (Q26). Scaling
- * and overflow: wide product, rounded to Q26; rm_hi may reach 100 x 10 = 1000, beyond
- * Q26's 32: saturated at INT32_MAX, which every R_m (<= 10) stays below, so the
- * extrapolation flag is the same as with the exact value.
+ * rm_lo / rm_hi = the header's factors (left in rm_lo / rm_hi) x the lowest / highest
+ * tested R_m. Scaling and overflow: Q40 x Q40 in a wide value, rounded back to Q40; the
+ * product is at most 1 x 10 and 100 x 10 (headroom 8.4e3).
  */
 void osf__load_rm_range(const uint8_t *f64, osf_table *t)
 {
-    int32_t rm_min = t->profile[0].r_m_test;
-    int32_t rm_max = rm_min;
+    int64_t rm_min = t->profile[0].r_m_test;
+    int64_t rm_max = rm_min;
     int64_t v = 0;
     uint32_t i;
+    (void)f64;
     for (i = 1u; i < t->count; i++) {
-        int32_t x = t->profile[i].r_m_test;
+        int64_t x = t->profile[i].r_m_test;
         rm_min = (x < rm_min) ? x : rm_min;
         rm_max = (x > rm_max) ? x : rm_max;
     }
-    /* factor <= 1 and rm_min <= 10: fits */
-    (void)osf__fxw_to_q(osf__fxw_mul(wide(f64, 4u), osf__fxw_from_q(rm_min, OSF_Q_RATIO)),
-                        OSF_Q_RATIO, &v);
-    t->rm_lo = (int32_t)v;
-    v = INT32_MAX;
-    if (!osf__fxw_to_q(osf__fxw_mul(wide(f64, 5u), osf__fxw_from_q(rm_max, OSF_Q_RATIO)),
-                       OSF_Q_RATIO, &v) || v > INT32_MAX) {
-        v = INT32_MAX;
-    }
-    t->rm_hi = (int32_t)v;
+    (void)osf__fxw_to_q(osf__fxw_mul(osf__fxw_from_q(t->rm_lo, OSF_Q_PARAM),
+                                     osf__fxw_from_q(rm_min, OSF_Q_PARAM)),
+                        OSF_Q_PARAM, &v);
+    t->rm_lo = v;
+    (void)osf__fxw_to_q(osf__fxw_mul(osf__fxw_from_q(t->rm_hi, OSF_Q_PARAM),
+                                     osf__fxw_from_q(rm_max, OSF_Q_PARAM)),
+                        OSF_Q_PARAM, &v);
+    t->rm_hi = v;
 }
 
 #else

@@ -61,27 +61,17 @@ typedef int32_t osf_density; /**< air density, kg/m^3, Q30 (+-2, LSB 9.3e-10) */
 typedef int32_t osf_angle;   /**< angle, rad, Q30 (+-2, LSB 9.3e-10) */
 typedef int32_t osf_ratio;   /**< dimensionless R_m, Z, J, C_k: Q26 (+-32, LSB 1.5e-8) */
 typedef int64_t osf_force;   /**< force, N, Q30 in 64 bits (+-8.6e9 N, LSB 9.3e-10 N) */
-typedef int32_t osf_param;   /**< table parameter: Q per field, OSF_Q_<FIELD> below */
+typedef int64_t osf_param;   /**< table parameter (as decoded, SI), Q40 in 64 bits (+-8.4e6) */
 #define OSF_Q_SPEED 22
 #define OSF_Q_DENSITY 30
 #define OSF_Q_ANGLE 30
 #define OSF_Q_RATIO 26
 #define OSF_Q_FORCE 30
-/* Q of each osf_param field of osf_table / osf_profile (fixed kind). */
-#define OSF_Q_G 26           /**< g, m/s^2 */
-#define OSF_Q_MASS 14        /**< mass per member, kg */
-#define OSF_Q_INV_MASS 30    /**< 1/mass, 1/kg */
-#define OSF_Q_H 28           /**< fill-time ratio H */
-#define OSF_Q_D_REF 24       /**< reference diameter, m */
-#define OSF_Q_S 20           /**< drag areas S and S_fb, m^2 */
-#define OSF_Q_N_FILL 24      /**< non-dimensional fill time */
-#define OSF_Q_I 29           /**< drag integrals I_chute, I_fb */
-#define OSF_Q_C_Z 28         /**< C_z */
-#define OSF_Q_C_K_TEST 28    /**< measured C_k of the drop test */
-#define OSF_Q_COS 30         /**< cos(gamma) of the drop test */
-#define OSF_Q_K_ZC 24        /**< kernel constant k_zc (private) */
-#define OSF_Q_K_CK 28        /**< kernel constant k_ck (private) */
-#define OSF_Q_K_F 21         /**< kernel constant k_f (private) */
+#define OSF_Q_PARAM 40
+/* Kernel constants of osf_profile (private), int32. */
+#define OSF_Q_K_ZC 24
+#define OSF_Q_K_CK 28
+#define OSF_Q_K_F 21
 #endif
 
 /* ---------------------------------------------------------------------------------
@@ -157,30 +147,33 @@ typedef struct {
  * Fields are readable (host tools print them); do not write them.
  * ------------------------------------------------------------------------------- */
 #if defined(OSF_NUMERIC_FIXED)
-/* Fixed kind: the same fields, each with its Q format; kernel constants are normalised to
- * the table's envelope so that every one is bounded (fsw/osf_fixed.h). */
+/* Fixed kind: the same fields. Table parameters (osf_param) are int64 Q40, read-only
+ * information for tools and logs; the flight path uses only the int32 kernel constants,
+ * normalised to the table's envelope so that each one is bounded (fsw/osf_fixed.h). */
 typedef struct {
     char test[OSF_NAME_LEN];   /**< drop-test id, e.g. "CDT-3-4" */
     char member[OSF_NAME_LEN]; /**< cluster member id, e.g. "SN5" */
-    osf_param h;               /**< fill-time ratio H, Q28 */
-    osf_param d_ref;           /**< reference diameter, m, Q24 */
-    osf_param s;               /**< steady drag area S, m^2, Q20 */
-    osf_param n_fill;          /**< non-dimensional fill time, Q24 */
-    osf_param i_chute;         /**< parachute drag integral (Eq. 15), Q29 */
-    osf_param c_z;             /**< Z = 0 specific air momentum rate (Eq. 13), Q28 */
-    osf_param s_fb;            /**< forebody drag-area share at t_i, m^2, Q20 */
-    osf_param i_fb;            /**< forebody drag integral (Eq. 11), Q29 */
-    osf_ratio r_m_test;        /**< mass ratio of the drop test, Q26 */
-    osf_speed v_i_test;        /**< V_i of the drop test, m/s, Q22 */
-    osf_param c_k_test;        /**< measured C_k of the drop test, Q28 */
-    osf_param cos_gamma_test;  /**< <cos gamma> of the drop test, Q30 */
+    /* opening profile (SI), Q40 */
+    osf_param h;               /**< fill-time ratio H */
+    osf_param d_ref;           /**< reference diameter, m */
+    osf_param s;               /**< steady drag area S, m^2 */
+    osf_param n_fill;          /**< non-dimensional fill time */
+    osf_param i_chute;         /**< parachute drag integral (Eq. 15) */
+    osf_param c_z;             /**< Z = 0 specific air momentum rate (Eq. 13) */
+    osf_param s_fb;            /**< forebody drag-area share at t_i, m^2 */
+    osf_param i_fb;            /**< forebody drag integral (Eq. 11) */
+    osf_param r_m_test;        /**< mass ratio of the drop test */
+    osf_param v_i_test;        /**< V_i of the drop test, m/s */
+    osf_param c_k_test;        /**< measured C_k of the drop test */
+    osf_param cos_gamma_test;  /**< <cos gamma> of the drop test */
     /* kernel constants, derived at load (private) */
     osf_ratio k_rm1;           /**< R_m at rho = rho_max: rho_max S^1.5 / m, Q26 */
     osf_ratio k_zr1;           /**< C_z term of Z at rho_max: H n_fill C_z k_rm1, Q26 */
-    osf_param k_zc;            /**< Z per unit R_m: H n_fill C_z, Q24 */
-    osf_ratio k_zg1;           /**< gravity term of Z at v_i_min, gamma 0: H n_fill g D_ref / v_i_min^2, Q26 */
-    osf_param k_ck;            /**< Eq. 8 prefactor, Q28 */
-    osf_param k_f;             /**< 0.5 S, m^2, Q21 */
+    int32_t k_zc;              /**< Z per unit R_m: H n_fill C_z, Q24 */
+    osf_ratio k_zg1;           /**< gravity term of Z at v_i_min, gamma 0:
+                                    H n_fill g D_ref / v_i_min^2, Q26 */
+    int32_t k_ck;              /**< Eq. 8 prefactor, Q28 */
+    int32_t k_f;               /**< 0.5 S, m^2, Q21 */
 } osf_profile;
 
 typedef struct {
@@ -188,15 +181,14 @@ typedef struct {
     uint32_t count;             /**< number of profiles */
     uint32_t units;             /**< units of the source data: 0 = SI, 1 = US customary */
     char stage[OSF_NAME_LEN];   /**< stage name, e.g. "mains" */
-    osf_param g;                /**< gravitational acceleration, m/s^2, Q26 */
-    osf_param mass;             /**< mass per cluster member, kg, Q14 */
-    osf_param inv_mass;         /**< 1 / mass, 1/kg, Q30 */
-    osf_ratio rm_cutoff;        /**< R_m flag threshold (paper: 0.1), Q26 */
-    osf_ratio rm_lo;            /**< lower R_m of the extrapolation range, Q26 */
-    osf_ratio rm_hi;            /**< upper R_m of the extrapolation range, Q26 (saturated at
-                                     INT32_MAX when above 32; every R_m is <= 10) */
-    osf_ratio z_fit_min;        /**< fitted J(Z) range: flag below, Q26 */
-    osf_ratio z_fit_max;        /**< fitted J(Z) range: flag at or above, Q26 */
+    osf_param g;                /**< gravitational acceleration, m/s^2, Q40 */
+    osf_param mass;             /**< mass per cluster member, kg, Q40 */
+    osf_param inv_mass;         /**< 1 / mass, 1/kg, Q40 */
+    osf_param rm_cutoff;        /**< R_m flag threshold (paper: 0.1), Q40 */
+    osf_param rm_lo;            /**< lower R_m of the extrapolation range, Q40 */
+    osf_param rm_hi;            /**< upper R_m of the extrapolation range, Q40 */
+    osf_param z_fit_min;        /**< fitted J(Z) range: flag below, Q40 */
+    osf_param z_fit_max;        /**< fitted J(Z) range: flag at or above, Q40 */
     osf_speed v_i_min;          /**< validated input envelope */
     osf_speed v_i_max;
     osf_density rho_min;
