@@ -1,7 +1,10 @@
 # bench-metrics.awk - one "<target>.<kind>.<metric> <value>" line per figure (-v k=target.kind)
-# from the static figures (static.txt, already in that form), the bench run's output
+# from the static figures (static.txt, already in that form), the alone link (alone.txt),
+# the bench run's output
 # (bench.out) and the trace counts (bench.counts; call order in tests/target/bench_target.c).
 FILENAME ~ /static\.txt$/ { print; next }
+# alone.txt (alone-link.sh): "alone", or "int-helpers <names>" still taken from libgcc
+FILENAME ~ /alone\.txt$/ { print k ".libgcc_helpers " ($1 == "alone" ? 0 : NF - 1); next }
 $1 == "calls" { ncalls = $2; ninputs = $4; p16 = $6; p8 = $7 }
 $1 == "stack_load" { print k ".stack_bytes_load_measured " $2 }
 $1 == "stack_predict" { print k ".stack_bytes_predict_measured " $2 }

@@ -1,9 +1,17 @@
 #!/bin/sh
 # check-bitident.sh TARGET-KIND:KIND... - the same numeric kind gives the same bits on every
 # target: each target's "digest" lines (tests/target/test_target.c) equal the host's
-# (build/host-<kind>/target-suite). Appends "passed failed" to build/test-summary.
+# (build/host-<kind>/target-suite). Appends "passed failed" to build/test-summary, with the
+# counts of those host runs themselves.
 set -u
 pass=0 fail=0
+for log in build/host-*/target-suite/test_target.log; do
+    [ -f "$log" ] || continue
+    line=$(grep -E '^test_target: [0-9]+ passed, [0-9]+ failed$' "$log" | tail -n 1)
+    p=$(echo "$line" | sed -E 's/.*: ([0-9]+) passed, ([0-9]+) failed/\1/')
+    f=$(echo "$line" | sed -E 's/.*: ([0-9]+) passed, ([0-9]+) failed/\2/')
+    pass=$((pass + ${p:-0})); fail=$((fail + ${f:-1}))
+done
 for pair in "$@"; do
     tk=${pair%%:*} kind=${pair##*:}
     want=build/host-$kind/target-suite/test_target.log

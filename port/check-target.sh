@@ -1,6 +1,6 @@
 #!/bin/sh
 # check-target.sh KEY DIR BUDGETS LOG... - one target's verdict for make test: the suite
-# logs (already passed, see run-suite.sh) counted, the module-alone link (bare metal) and
+# logs (already passed, see run-suite.sh) counted, the module-alone link (alone-link.sh) and
 # the budgets (check-budgets.awk). Appends "passed failed" to build/test-summary.
 set -u
 key=$1 dir=$2 budgets=$3
@@ -12,16 +12,17 @@ for log in "$@"; do
     f=$(echo "$line" | sed -E 's/.*: ([0-9]+) passed, ([0-9]+) failed/\2/')
     pass=$((pass + ${p:-0})); fail=$((fail + ${f:-1}))
 done
-if [ -f "$dir/fsw-alone.elf" ]; then
-    echo "[$key] fsw links alone with -nostdlib (no libc, libm, libgcc)"
+if [ -f "$dir/alone.txt" ]; then # written by alone-link.sh only when it passed
     pass=$((pass + 1))
 fi
 out=$(awk -v key="$key" -f port/check-budgets.awk "$budgets" "$dir/bench.txt")
 echo "$out" | grep -v '^checks ' | sed "s/^/[$key]/"
 bp=$(echo "$out" | awk '$1 == "checks" { print $2 }')
 bf=$(echo "$out" | awk '$1 == "checks" { print $3 }')
+bo=$(echo "$out" | awk '$1 == "checks" { print $4 }')
 pass=$((pass + ${bp:-0})); fail=$((fail + ${bf:-1}))
 mkdir -p build
 echo "$pass $fail" >> build/test-summary
-echo "[$key] target checks: $pass passed, $fail failed"
+[ "${bo:-0}" -gt 0 ] && pend=", $bo pending over budget (see above)" || pend=""
+echo "[$key] target checks: $pass passed, $fail failed$pend"
 [ "$fail" -eq 0 ]

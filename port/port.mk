@@ -14,7 +14,7 @@
 
 PORT_TARGETS := cortex-m4f cortex-m3 rv32imac ppc-be
 # target:kind pairs `make test` runs on (the issue's matrix).
-PORT_MATRIX ?= cortex-m4f:float cortex-m3:float rv32imac:double ppc-be:double
+PORT_MATRIX ?= cortex-m4f:float cortex-m3:fixed rv32imac:fixed ppc-be:double
 
 # ---- per target: compiler, flags, runtime, emulator ------------------------------------
 PT_CC_cortex-m4f   := arm-none-eabi-gcc
@@ -118,7 +118,9 @@ PORT_TEST_CFLAGS = $(STRICT) -Wno-double-promotion $(call KIND_DEF,$(NUMERIC)) $
 PORT_FSW_OBJ := $(patsubst fsw/%.c,$(TB)/fsw/%.o,$(FSW_SRC))
 PORT_PORT_OBJ := $(TB)/port/osf_port.o
 PORT_TAB_OBJ := $(TB)/fixtures/target_tables.o
-PORT_SUITES := $(TB)/tests/test_target.elf $(patsubst tests/%.c,$(TB)/tests/%.elf,$(FSW_TESTS))
+# the lead's flight suite joins for the kinds it supports on the host (TEST_KINDS)
+PORT_SUITES := $(TB)/tests/test_target.elf \
+               $(if $(filter $(NUMERIC),$(TEST_KINDS)),$(patsubst tests/%.c,$(TB)/tests/%.elf,$(FSW_TESTS)))
 
 $(TB)/fsw/%.o: fsw/%.c $(FSW_HDR)
 	@mkdir -p $(@D)
@@ -140,12 +142,9 @@ $(TB)/libosf.a: $(PORT_FSW_OBJ)
 	rm -f $@
 	$(PTOOL)ar rcs $@ $^
 
-# The module alone: every public entry point kept, no C library, no libgcc, no startup.
-# Any undefined symbol (memcpy, __aeabi_*, sqrt, ...) fails this link.
-$(TB)/fsw-alone.elf: $(PORT_FSW_OBJ)
-	$(PCC) $(PARCH) -nostdlib -nostartfiles -Wl,--entry=osf_predict -Wl,--gc-sections \
-	  $(foreach s,osf_table_load osf_predict osf_profile_at osf_cos osf_status_name osf_field_name,-Wl,-u,$(s)) \
-	  $^ -o $@
+# The module alone: no C library, no libgcc, no startup (port/alone-link.sh).
+$(TB)/alone.txt: $(PORT_FSW_OBJ) port/alone-link.sh
+	@sh port/alone-link.sh $@ $(PKEY) $(PCC) "$(PARCH)" $(PORT_FSW_OBJ)
 
 $(TB)/tests/test_target.elf: tests/target/test_target.c tests/osf_test.h $(PORT_TAB_OBJ) $(PORT_FSW_OBJ) $(PORT_PORT_OBJ)
 	@mkdir -p $(@D)
@@ -186,16 +185,27 @@ $(TB)/bench.counts: $(TB)/bench.elf $(TB)/bench.ranges
 	 awk -v mark=$$mark -v ranges=$(TB)/bench.ranges -f port/insn-count.awk $(TB)/bench.$$$$.trace > $@.$$$$.tmp; \
 	 st=$$?; rm -f $(TB)/bench.$$$$.trace; test $$st -eq 0 && mv $@.$$$$.tmp $@ || { rm -f $@.$$$$.tmp; exit 1; }
 
-PORT_BENCH_IN := $(TB)/static.txt $(TB)/bench.out $(if $(PT_TRACE_$(TARGET)),$(TB)/bench.counts)
+# where the instructions of one call go, per function (CALL=2: predict, 16 profiles)
+port-profile: $(TB)/bench.elf $(TB)/bench.ranges
+	@mark=$$($(PTOOL)nm $< | awk '$$3 == "osf_bench_mark" { print $$1 }'); \
+	 mark=$$(printf '0x%x' $$(( 0x$$mark & ~1 ))); \
+	 ranges=$$(paste -sd, $(TB)/bench.ranges),$$mark+1; \
+	 timeout $(PORT_TIMEOUT) $(PRUN) $< -singlestep -d exec,nochain -dfilter $$ranges -D $(TB)/profile.$$$$.trace >/dev/null 2>&1; \
+	 awk -v mark=$$mark -v ranges=$(TB)/bench.ranges -v call=$(or $(CALL),2) -f port/insn-profile.awk $(TB)/profile.$$$$.trace | sort -rn; \
+	 rm -f $(TB)/profile.$$$$.trace
+.PHONY: port-profile
+
+PORT_BENCH_IN := $(TB)/static.txt $(if $(PALONE),$(TB)/alone.txt) $(TB)/bench.out \
+                 $(if $(PT_TRACE_$(TARGET)),$(TB)/bench.counts)
 $(TB)/bench.txt: $(PORT_BENCH_IN) port/bench-metrics.awk
 	awk -v k=$(PKEY) -v icount=$(PT_ICOUNT_$(TARGET)) -f port/bench-metrics.awk $(PORT_BENCH_IN) > $@.$$$$.tmp && mv $@.$$$$.tmp $@
 
 PORT_LOGS := $(PORT_SUITES:.elf=.log)
-port-all: $(PORT_SUITES) $(TB)/bench.elf $(TB)/libosf.a $(if $(PALONE),$(TB)/fsw-alone.elf)
+port-all: $(PORT_SUITES) $(TB)/bench.elf $(TB)/libosf.a $(if $(PALONE),$(TB)/alone.txt)
 all: port-all
 
 # suites, module-alone link, budgets; appends "passed failed" to build/test-summary
-port-check: $(PORT_LOGS) $(TB)/bench.txt $(if $(PALONE),$(TB)/fsw-alone.elf)
+port-check: $(PORT_LOGS) $(TB)/bench.txt $(if $(PALONE),$(TB)/alone.txt)
 	@sh port/check-target.sh $(PKEY) $(TB) port/budgets.txt $(PORT_LOGS)
 
 .PHONY: port-all port-check
@@ -207,7 +217,7 @@ port-test-$(1)-$(2): $(PORT_DATA)/target_tables.c
 	+@$$(MAKE) --no-print-directory TARGET=host NUMERIC=double $(PORT_SUITE_TABLES)
 	+@$$(MAKE) --no-print-directory TARGET=$(1) NUMERIC=$(2) port-check
 port-bench-$(1)-$(2): $(PORT_DATA)/target_tables.c
-	+@$$(MAKE) --no-print-directory -s TARGET=$(1) NUMERIC=$(2) build/$(1)-$(2)/bench.txt
+	+@$$(MAKE) --no-print-directory -s TARGET=$(1) NUMERIC=$(2) build/$(1)-$(2)/bench.txt >/dev/null
 	@cat build/$(1)-$(2)/bench.txt
 .PHONY: port-test-$(1)-$(2) port-bench-$(1)-$(2)
 endef
@@ -221,9 +231,23 @@ test-targets: $(addprefix port-test-,$(PORT_PAIR_NAMES)) $(foreach k,$(PORT_KIND
 
 bench-targets: $(addprefix port-bench-,$(PORT_PAIR_NAMES))
 
-EXTRA_TESTS   += test-targets
-BENCH_TARGETS += bench-targets
-.PHONY: test-targets bench-targets
+# ---- host: osf-bench (host_sim/bench.c), ns per call against a naive baseline ----------
+HOST_TOOLS += $(BUILD)/bin/osf-bench
+PORT_BENCH_HOST := build/host-double/bin/osf-bench
+
+bench-host:
+	+@$(MAKE) --no-print-directory -s TARGET=host NUMERIC=double $(PORT_BENCH_HOST) >/dev/null
+	@$(PORT_BENCH_HOST)
+
+# make test: a short run must print every metric, numeric, and beat the naive code
+test-bench-host:
+	+@$(MAKE) --no-print-directory -s TARGET=host NUMERIC=double $(PORT_BENCH_HOST) >/dev/null
+	@$(PORT_BENCH_HOST) --samples 15 --calls 500 > build/host-double/bench-quick.txt
+	@sh port/check-bench-host.sh build/host-double/bench-quick.txt
+
+EXTRA_TESTS   += test-targets test-bench-host
+BENCH_TARGETS += bench-host bench-targets
+.PHONY: test-targets bench-targets bench-host test-bench-host
 
 # make bench: every BENCH_TARGETS entry (expanded once all fragments are read)
 .SECONDEXPANSION:

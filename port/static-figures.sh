@@ -5,7 +5,8 @@
 #                            "unbounded" when the module calls code outside itself (a
 #                            libgcc helper's frame is not in the graph, and gcc leaves some
 #                            library calls out of it), with the names on stderr
-#   KEY.code_bytes           .text + .rodata (+ .srodata) of the objects
+#   KEY.code_bytes           .text + .rodata (+ .srodata; PowerPC .sdata2 and the const
+#                            pointer tables in .data.rel.ro) of the objects
 #   KEY.data_bytes           .data + .bss (+ .sdata, .sbss)
 set -u
 tool=$1 key=$2
@@ -25,6 +26,6 @@ awk -v roots="osf_predict osf_table_load osf_profile_at" -f port/stack.awk $ci 2
         print k ".stack_bytes_" n " " v
     }'
 "${tool}size" -A "$@" | awk -v k="$key" '
-    $1 ~ /^\.(text|rodata|srodata)/ { c += $2 }
+    $1 ~ /^\.(text|rodata|srodata|sdata2|data\.rel\.ro)/ { c += $2; next }
     $1 ~ /^\.(s?data|s?bss)/ { d += $2 }
     END { print k ".code_bytes " c; print k ".data_bytes " d }'
