@@ -1,0 +1,531 @@
+/*
+ * test_kinds_decode.c - the table decode of the float and fixed kinds against the
+ * double decode (the binary64 value itself, via memcpy and long double).
+ *
+ *   fixed: osf__fx_decode(bits, q) == round-to-nearest-even(x 2^q) for every binary64
+ *          field of the bundled tables at several q, for edge patterns (zeros, subnormals,
+ *          ties, the int64 boundary, huge, NaN/Inf) and 1e5 random patterns; every
+ *          osf_param of a loaded table bit-equal to the correctly rounded Q40 value; the
+ *          load-time wide arithmetic (osf_fxw) against long double; the validator's
+ *          fixed-only limits (range table) with their statuses.
+ *   float: osf__f64_decode(bits) bit-equal to C's (float) conversion (round to nearest
+ *          even) for the same patterns.
+ * Usage: test_kinds_decode GEN_DIR
+ */
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "osf_host.h"
+#include "osf_internal.h"
+#include "osf_kind.h"
+#include "osf_test.h"
+#if defined(OSF_NUMERIC_FIXED)
+#include "osf_fixed.h"
+#endif
+
+static uint64_t bits_of(double d)
+{
+    uint64_t u;
+    memcpy(&u, &d, sizeof u);
+    return u;
+}
+
+static double dbl_of(uint64_t u)
+{
+    double d;
+    memcpy(&d, &u, sizeof d);
+    return d;
+}
+
+static uint64_t rng_state = 0x2545F4914F6CDD1Dull;
+static uint64_t rnd64(void)
+{
+    rng_state ^= rng_state >> 12;
+    rng_state ^= rng_state << 25;
+    rng_state ^= rng_state >> 27;
+    return rng_state * 2685821657736338717ull;
+}
+
+/* Random finite pattern: random sign and fraction, exponent around [2^-90, 2^50]. */
+static uint64_t rnd_pattern(void)
+{
+    uint64_t r = rnd64();
+    uint64_t sign = (r >> 63) << 63;
+    uint64_t exp = 1023u - 90u + (rnd64() % 141u);
+    return sign | (exp << 52) | (rnd64() & 0x000FFFFFFFFFFFFFull);
+}
+
+static unsigned long n_decoded;
+
+#if defined(OSF_NUMERIC_FIXED)
+
+/* Reference: x 2^q rounded to nearest, ties to even (rintl in the default mode; exact:
+ * a binary64 significand scaled by a power of two fits long double's 64 bits). */
+static int ref_decode(uint64_t bits, unsigned q, long double *want)
+{
+    long double x = ldexpl((long double)dbl_of(bits), (int)q);
+    long double r = rintl(x);
+    if (fabsl(r) >= 9223372036854775808.0L) {
+        return OSF_FXD_TOO_LARGE;
+    }
+    *want = r;
+    return OSF_FXD_OK;
+}
+
+static void check_decode(uint64_t bits, unsigned q, const char *what)
+{
+    int64_t got = 12345;
+    long double want = 0;
+    osf_fxd st = osf__fx_decode(bits, q, &got);
+    double x = dbl_of(bits);
+    n_decoded++;
+    if (isnan(x) || isinf(x)) {
+        OSF_CHECK(st == OSF_FXD_NOT_FINITE, "%s: %016llx q%u must be refused as not finite", what,
+                  (unsigned long long)bits, q);
+        return;
+    }
+    if (ref_decode(bits, q, &want) == OSF_FXD_TOO_LARGE) {
+        OSF_CHECK(st == OSF_FXD_TOO_LARGE && got == 12345,
+                  "%s: %.17g q%u does not fit int64: got status %d", what, x, q, (int)st);
+        return;
+    }
+    OSF_CHECK(st == OSF_FXD_OK && (long double)got == want,
+              "%s: %.17g (%016llx) q%u: got %lld (status %d) want %.0Lf", what, x,
+              (unsigned long long)bits, q, (long long)got, (int)st, want);
+}
+
+static void edge_patterns(void)
+{
+    static const unsigned qs[] = {0, 8, 22, 26, 30, 40, 52, 60, 62};
+    unsigned i, j;
+    const uint64_t pats[] = {
+        0x0000000000000000ull, /* +0 */
+        0x8000000000000000ull, /* -0 */
+        0x0000000000000001ull, /* smallest subnormal */
+        0x800FFFFFFFFFFFFFull, /* largest subnormal, negative */
+        0x0010000000000000ull, /* smallest normal */
+        0x3FF0000000000000ull, /* 1 */
+        0xBFF0000000000000ull, /* -1 */
+        0x7FEFFFFFFFFFFFFFull, /* DBL_MAX */
+        0x7F8A000000000000ull, /* huge: 2^1017 x .. */
+        0x43E0000000000000ull, /* 2^63 */
+        0x43DFFFFFFFFFFFFFull, /* just below 2^63 */
+        0xC3E0000000000000ull, /* -2^63 (refused: magnitude 2^63) */
+        0x7FF0000000000000ull, /* +Inf */
+        0xFFF0000000000000ull, /* -Inf */
+        0x7FF8000000000000ull, /* quiet NaN */
+        0x7FF0000000000001ull, /* signalling NaN */
+        0xFFFFFFFFFFFFFFFFull, /* negative NaN, all ones */
+    };
+    for (i = 0; i < sizeof pats / sizeof pats[0]; i++) {
+        for (j = 0; j < sizeof qs / sizeof qs[0]; j++) {
+            check_decode(pats[i], qs[j], "edge");
+        }
+    }
+    /* ties: (n + 1/2) 2^-q for even and odd n, both signs; and the neighbours */
+    for (j = 0; j < sizeof qs / sizeof qs[0]; j++) {
+        unsigned q = qs[j];
+        long n;
+        for (n = 0; n < 6; n++) {
+            double x = ldexp((double)n + 0.5, -(int)q);
+            check_decode(bits_of(x), q, "tie");
+            check_decode(bits_of(-x), q, "tie");
+            check_decode(bits_of(x) + 1u, q, "above tie");
+            check_decode(bits_of(x) - 1u, q, "below tie");
+        }
+        /* the int64 boundary at this q */
+        check_decode(bits_of(ldexp(1.0, 63 - (int)q)), q, "2^63 boundary");
+        check_decode(bits_of(ldexp(1.0, 63 - (int)q)) - 1u, q, "below 2^63 boundary");
+    }
+    {
+        int64_t v = 7;
+        OSF_CHECK(osf__fx_decode(0x8000000000000000ull, 40u, &v) == OSF_FXD_OK && v == 0,
+                  "-0 decodes to 0");
+        OSF_CHECK(osf__fx_decode(0x0000000000000001ull, 62u, &v) == OSF_FXD_OK && v == 0,
+                  "smallest subnormal decodes to 0 at Q62");
+        OSF_CHECK(osf__fx_decode(bits_of(2.5), 0u, &v) == OSF_FXD_OK && v == 2,
+                  "2.5 -> 2 (ties to even), got %lld", (long long)v);
+        OSF_CHECK(osf__fx_decode(bits_of(-3.5), 0u, &v) == OSF_FXD_OK && v == -4,
+                  "-3.5 -> -4 (ties to even), got %lld", (long long)v);
+    }
+}
+
+/* osf_fxw against long double: products, quotients, differences, rounding to Q. */
+static void wide_arith(void)
+{
+    long double worst = 0;
+    int i;
+    for (i = 0; i < 100000; i++) {
+        uint64_t ba = rnd_pattern(), bb = rnd_pattern();
+        long double a = (long double)dbl_of(ba), b = (long double)dbl_of(bb);
+        osf_fxw wa = osf__fxw_from_f64(ba), wb = osf__fxw_from_f64(bb);
+        long double r[3], want[3];
+        int k;
+        osf_fxw w[3];
+        w[0] = osf__fxw_mul(wa, wb);
+        w[1] = osf__fxw_div(wa, wb);
+        w[2] = osf__fxw_sub(wa, wb);
+        want[0] = a * b;
+        want[1] = a / b;
+        want[2] = a - b;
+        for (k = 0; k < 3; k++) {
+            long double e;
+            r[k] = ldexpl((long double)w[k].m, w[k].e) * (w[k].neg ? -1.0L : 1.0L);
+            e = fabsl(r[k] - want[k]) / fabsl(want[k]);
+            if (k == 2) {
+                /* subtraction: relative to the larger operand (cancellation) */
+                e = fabsl(r[k] - want[k]) / (fabsl(a) > fabsl(b) ? fabsl(a) : fabsl(b));
+            }
+            worst = e > worst ? e : worst;
+            if (!(e <= 0x1p-60L)) {
+                OSF_CHECK(0, "fxw op %d on %.17Lg, %.17Lg: %.20Lg want %.20Lg", k, a, b, r[k],
+                          want[k]);
+            }
+        }
+        OSF_CHECK(osf__fxw_cmp(wa, wb) == (a < b ? -1 : a > b ? 1 : 0), "fxw_cmp %.17Lg %.17Lg",
+                  a, b);
+    }
+    printf("measured osf_fxw mul/div/sub: worst relative error vs long double %.3Lg\n", worst);
+}
+
+static void table_fields(const char *name, const uint8_t *img, size_t len)
+{
+    static osf_table t;
+    osf_diag d;
+    unsigned count = (unsigned)img[8] | ((unsigned)img[9] << 8), k, f;
+    static const unsigned qs[] = {OSF_Q_PARAM, 30, 26, 22, 8};
+    OSF_CHECK(osf_table_load(img, len, &t, &d) == OSF_OK, "%s loads (fixed)", name);
+    for (f = 0; f < 13; f++) {
+        unsigned j;
+        for (j = 0; j < sizeof qs / sizeof qs[0]; j++) {
+            check_decode(osf__rd_u64(img + 32 + 8 * f), qs[j], name);
+        }
+    }
+    for (k = 0; k < count; k++) {
+        const uint8_t *p = img + OSF_IMAGE_HEADER_BYTES + k * OSF_IMAGE_PROFILE_BYTES + 32;
+        const osf_profile *q = &t.profile[k];
+        const osf_param got[12] = {q->h,        q->d_ref,    q->s,        q->n_fill,
+                                   q->i_chute,  q->c_z,      q->s_fb,     q->i_fb,
+                                   q->r_m_test, q->v_i_test, q->c_k_test, q->cos_gamma_test};
+        for (f = 0; f < 16; f++) {
+            unsigned j;
+            for (j = 0; j < sizeof qs / sizeof qs[0]; j++) {
+                check_decode(osf__rd_u64(p + 8 * f), qs[j], name);
+            }
+            if (f < 12) {
+                long double want = 0;
+                (void)ref_decode(osf__rd_u64(p + 8 * f), OSF_Q_PARAM, &want);
+                OSF_CHECK((long double)got[f] == want, "%s profile %u field %u: stored %lld, "
+                          "correctly rounded Q40 %.0Lf", name, k, f, (long long)got[f], want);
+            }
+        }
+    }
+    {
+        const uint8_t *h = img + 32;
+        long double want = 0;
+        (void)ref_decode(osf__rd_u64(h + 8), OSF_Q_PARAM, &want);
+        OSF_CHECK((long double)t.mass == want, "%s mass stored correctly rounded", name);
+        (void)ref_decode(osf__rd_u64(h + 64), OSF_Q_SPEED, &want);
+        OSF_CHECK((long double)t.v_i_min == want, "%s v_i_min Q22 correctly rounded", name);
+        (void)ref_decode(osf__rd_u64(h + 88), OSF_Q_DENSITY, &want);
+        OSF_CHECK((long double)t.rho_max == want, "%s rho_max Q30 correctly rounded", name);
+    }
+}
+
+#elif defined(OSF_NUMERIC_FLOAT)
+
+static void check_decode_f(uint64_t bits, const char *what)
+{
+    double x = dbl_of(bits);
+    float want = (float)x; /* C: round to nearest even, overflow to +-Inf */
+    float got = osf__f64_decode(bits);
+    uint32_t gu, wu;
+    n_decoded++;
+    if (isnan(x)) {
+        return; /* NaN never reaches the decoder: osf__f64_is_nonfinite refuses it first */
+    }
+    memcpy(&gu, &got, sizeof gu);
+    memcpy(&wu, &want, sizeof wu);
+    OSF_CHECK(gu == wu, "%s: %.17g (%016llx) -> %08x want %08x", what, x, (unsigned long long)bits,
+              (unsigned)gu, (unsigned)wu);
+}
+
+static void edge_patterns(void)
+{
+    const uint64_t pats[] = {
+        0x0000000000000000ull, 0x8000000000000000ull, 0x0000000000000001ull,
+        0x800FFFFFFFFFFFFFull, 0x0010000000000000ull, 0x3FF0000000000000ull,
+        0x7FEFFFFFFFFFFFFFull, 0x7FF0000000000000ull, 0xFFF0000000000000ull,
+    };
+    unsigned i;
+    int e;
+    for (i = 0; i < sizeof pats / sizeof pats[0]; i++) {
+        check_decode_f(pats[i], "edge");
+    }
+    /* float boundaries: FLT_MAX and the overflow tie, the normal/subnormal edge, ties */
+    check_decode_f(bits_of((double)FLT_MAX), "FLT_MAX");
+    check_decode_f(bits_of((double)FLT_MAX) + (1ull << 28), "FLT_MAX overflow tie");
+    check_decode_f(bits_of((double)FLT_MAX) + (1ull << 28) - 1u, "below FLT_MAX tie");
+    check_decode_f(bits_of((double)FLT_MIN), "FLT_MIN");
+    check_decode_f(bits_of((double)FLT_MIN) - 1u, "below FLT_MIN");
+    check_decode_f(bits_of(ldexp(1.0, -149)), "smallest float subnormal");
+    check_decode_f(bits_of(ldexp(1.0, -150)), "half the smallest subnormal (tie to 0)");
+    check_decode_f(bits_of(ldexp(1.0, -150)) + 1u, "above half the smallest subnormal");
+    check_decode_f(bits_of(ldexp(3.0, -151)), "1.5 x 2^-150");
+    for (e = -160; e <= 130; e++) {
+        double x = ldexp(1.0 + ldexp(1.0, -24), e); /* tie between two floats at 2^e */
+        check_decode_f(bits_of(x), "tie");
+        check_decode_f(bits_of(x) + 1u, "above tie");
+        check_decode_f(bits_of(ldexp(1.0 + 3 * ldexp(1.0, -24), e)), "odd tie");
+        check_decode_f(bits_of(-x), "negative tie");
+    }
+}
+
+#endif
+
+static uint8_t *read_image(const char *dir, const char *name, size_t *len)
+{
+    char path[4096], err[256];
+    uint8_t *img;
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    img = osfh_read_file(path, OSF_IMAGE_MAX_BYTES, len, err, sizeof err);
+    OSF_CHECK(img != NULL, "read %s: %s", path, err);
+    return img;
+}
+
+/* ---- the validator: NaN/Inf in the image, and the fixed kind's own limits ---- */
+static osfh_table base;
+
+static void base_table(void)
+{
+    osfh_profile *p = &base.p[0];
+    osfh_table_defaults(&base);
+    snprintf(base.stage, sizeof base.stage, "kinds");
+    base.mass = 3000.0;
+    base.v_i_min = 40.0;
+    base.v_i_max = 300.0;
+    base.rho_min = 0.1;
+    base.rho_max = 1.3;
+    base.count = 1;
+    memset(p, 0, sizeof *p);
+    snprintf(p->test, sizeof p->test, "T");
+    snprintf(p->member, sizeof p->member, "M");
+    p->h = 0.5;
+    p->d_ref = 7.0;
+    p->s = 30.0;
+    p->n_fill = 20.0;
+    p->i_chute = 0.5;
+    p->c_z = 0.2;
+    p->r_m_test = 0.05;
+    p->v_i_test = 83.0;
+    p->c_k_test = 0.7;
+    p->cos_gamma_test = 1.0;
+}
+
+static osf_status load_of(const osfh_table *ht, osf_diag *d)
+{
+    static uint8_t img[OSF_IMAGE_MAX_BYTES];
+    static osf_table t;
+    size_t len = osfh_image_encode(ht, img, sizeof img);
+    OSF_CHECK(len > 0, "encode");
+    return osf_table_load(img, len, &t, d);
+}
+
+/* Patch one binary64 field of an encoded image and fix the CRC. */
+static osf_status load_patched(uint32_t off, uint64_t bits, osf_diag *d)
+{
+    static uint8_t img[OSF_IMAGE_MAX_BYTES];
+    static osf_table t;
+    size_t len = osfh_image_encode(&base, img, sizeof img);
+    uint32_t crc;
+    int i;
+    for (i = 0; i < 8; i++) img[off + (unsigned)i] = (uint8_t)(bits >> (8 * i));
+    crc = osf__crc32(img, len - 4);
+    for (i = 0; i < 4; i++) img[len - 4 + (unsigned)i] = (uint8_t)(crc >> (8 * i));
+    return osf_table_load(img, len, &t, d);
+}
+
+static void validator(void)
+{
+    osf_diag d;
+    osf_status st;
+    osfh_table t;
+    const uint32_t c_z_off = OSF_IMAGE_HEADER_BYTES + 32 + 8 * 5;
+    const uint64_t bad[3] = {0x7FF8000000000000ull, 0x7FF0000000000000ull, 0xFFF0000000000000ull};
+    int i;
+    base_table();
+    st = load_of(&base, &d);
+    OSF_CHECK(st == OSF_OK, "base table loads: %s", osf_status_name(st));
+    for (i = 0; i < 3; i++) {
+        st = load_patched(c_z_off, bad[i], &d);
+        OSF_CHECK(st == OSF_E_FIELD_NOT_FINITE && d.field == OSF_FIELD_C_Z && d.profile == 0 &&
+                      d.offset == c_z_off,
+                  "c_z %016llx: %s field %s profile %d offset %u", (unsigned long long)bad[i],
+                  osf_status_name(st), osf_field_name(d.field), (int)d.profile, (unsigned)d.offset);
+        st = load_patched(32 + 8 * 11, bad[i], &d); /* rho_max */
+        OSF_CHECK(st == OSF_E_FIELD_NOT_FINITE && d.field == OSF_FIELD_RHO_MAX && d.profile == -1,
+                  "rho_max not finite: %s %s", osf_status_name(st), osf_field_name(d.field));
+    }
+    st = load_patched(c_z_off, bits_of(1e300), &d);
+    OSF_CHECK(st == OSF_E_FIELD_RANGE && d.field == OSF_FIELD_C_Z, "c_z huge: %s",
+              osf_status_name(st));
+    st = load_patched(c_z_off, bits_of(-0.2), &d);
+    OSF_CHECK(st == OSF_E_FIELD_RANGE && d.field == OSF_FIELD_C_Z, "c_z negative: %s",
+              osf_status_name(st));
+    st = load_patched(c_z_off, 0x0000000000000001ull, &d);
+    OSF_CHECK(st == OSF_E_FIELD_RANGE && d.field == OSF_FIELD_C_Z, "c_z subnormal: %s",
+              osf_status_name(st));
+
+    /* S = 0.05 m^2: inside the double limits, under the fixed kind's 0.1 */
+    t = base;
+    t.p[0].s = 0.05;
+    t.p[0].d_ref = 0.2;
+    st = load_of(&t, &d);
+#if defined(OSF_NUMERIC_FIXED)
+    OSF_CHECK(st == OSF_E_FIELD_RANGE && d.field == OSF_FIELD_S, "fixed: S 0.05 refused: %s %s",
+              osf_status_name(st), osf_field_name(d.field));
+#else
+    OSF_CHECK(st == OSF_OK, "S 0.05 accepted: %s %s", osf_status_name(st), osf_field_name(d.field));
+#endif
+    /* Eq. 8 prefactor 6.3e-4 < 0.01 */
+    t = base;
+    t.p[0].s = 0.1;
+    t.p[0].d_ref = 10.0;
+    t.p[0].c_z = 0.01;
+    t.p[0].i_chute = 1.0;
+    st = load_of(&t, &d);
+#if defined(OSF_NUMERIC_FIXED)
+    OSF_CHECK(st == OSF_E_FIELD_RANGE && d.field == OSF_FIELD_CK_PREFACTOR,
+              "fixed: ck_prefactor 6.3e-4 refused: %s %s", osf_status_name(st),
+              osf_field_name(d.field));
+#else
+    OSF_CHECK(st == OSF_OK, "ck_prefactor 6.3e-4 accepted: %s", osf_status_name(st));
+#endif
+    /* H n_fill C_z = 100 > 64, Z stays in range (tiny R_m, V_i >= 200) */
+    t = base;
+    t.p[0].h = 5.0;
+    t.p[0].n_fill = 100.0;
+    t.p[0].c_z = 0.2;
+    t.p[0].s = 10.0;
+    t.p[0].d_ref = 10.0;
+    t.mass = 1e5;
+    t.v_i_min = 200.0;
+    t.v_i_max = 300.0;
+    st = load_of(&t, &d);
+#if defined(OSF_NUMERIC_FIXED)
+    OSF_CHECK(st == OSF_E_FIELD_RANGE && d.field == OSF_FIELD_HN,
+              "fixed: H n_fill C_z = 100 refused on hn: %s %s", osf_status_name(st),
+              osf_field_name(d.field));
+#else
+    OSF_CHECK(st == OSF_OK, "H n_fill C_z = 100 accepted: %s", osf_status_name(st));
+#endif
+    /* R_m at rho_max = 143 > 10 with a tiny Z term */
+    t = base;
+    t.p[0].h = 0.1;
+    t.p[0].n_fill = 0.5;
+    t.p[0].c_z = 0.01;
+    t.p[0].s = 2000.0;
+    t.p[0].d_ref = 50.0;
+    t.p[0].i_chute = 0.05;
+    t.mass = 1000.0;
+    t.rho_max = 1.6;
+    st = load_of(&t, &d);
+#if defined(OSF_NUMERIC_FIXED)
+    OSF_CHECK(st == OSF_E_ENVELOPE_Z && d.field == OSF_FIELD_NONE && d.profile == 0,
+              "fixed: R_m(rho_max) 143 refused: %s", osf_status_name(st));
+#else
+    OSF_CHECK(st == OSF_OK, "R_m(rho_max) 143 accepted: %s", osf_status_name(st));
+#endif
+    /* C_z term of Z = 20 at rho_max, balanced by gravity: Z in [-1.6, 0.5] */
+    {
+        double g = 9.80665, k_zc, s15;
+        t = base;
+        t.p[0].h = 5.0;
+        t.p[0].d_ref = 100.0;
+        t.v_i_min = 100.0;
+        t.v_i_max = 105.0;
+        t.rho_min = 1.59;
+        t.rho_max = 1.6;
+        t.gamma_max = 0.0;
+        t.p[0].n_fill = 19.5 * 105.0 * 105.0 / (5.0 * g * 100.0);
+        t.p[0].c_z = 0.25;
+        t.p[0].s = 100.0;
+        t.p[0].i_chute = 1.0;
+        k_zc = 5.0 * t.p[0].n_fill * 0.25;
+        s15 = pow(100.0, 1.5);
+        t.mass = 1.6 * s15 * k_zc / 20.0;
+        st = load_of(&t, &d);
+#if defined(OSF_NUMERIC_FIXED)
+        OSF_CHECK(st == OSF_E_ENVELOPE_Z, "fixed: Z term 20 > 16 refused: %s", osf_status_name(st));
+#else
+        OSF_CHECK(st == OSF_OK, "Z term 20 accepted: %s %s", osf_status_name(st),
+                  osf_field_name(d.field));
+#endif
+        t.mass = 1.6 * s15 * k_zc / 15.0; /* term 15: accepted by every kind */
+        t.p[0].n_fill = 14.5 * 105.0 * 105.0 / (5.0 * g * 100.0);
+        t.mass = 1.6 * s15 * (5.0 * t.p[0].n_fill * 0.25) / 15.0;
+        st = load_of(&t, &d);
+        OSF_CHECK(st == OSF_OK, "Z term 15 accepted: %s %s", osf_status_name(st),
+                  osf_field_name(d.field));
+    }
+}
+
+int main(int argc, char **argv)
+{
+    const char *names[2] = {"mains.osft", "drogues.osft"};
+    int i;
+    if (argc != 2) {
+        fprintf(stderr, "usage: test_kinds_decode GEN_DIR\n");
+        return 2;
+    }
+#if defined(OSF_NUMERIC_FIXED) || defined(OSF_NUMERIC_FLOAT)
+    edge_patterns();
+#endif
+    for (i = 0; i < 2; i++) {
+        size_t len = 0;
+        uint8_t *img = read_image(argv[1], names[i], &len);
+        if (img == NULL) continue;
+#if defined(OSF_NUMERIC_FIXED)
+        table_fields(names[i], img, len);
+#elif defined(OSF_NUMERIC_FLOAT)
+        {
+            unsigned count = (unsigned)img[8] | ((unsigned)img[9] << 8), f;
+            for (f = 0; f < 13 + 16 * count; f++) {
+                size_t off = f < 13 ? 32 + 8 * f
+                                    : OSF_IMAGE_HEADER_BYTES + ((f - 13) / 16) * OSF_IMAGE_PROFILE_BYTES +
+                                          32 + 8 * ((f - 13) % 16);
+                check_decode_f(osf__rd_u64(img + off), names[i]);
+            }
+        }
+#endif
+        free(img);
+    }
+    for (i = 0; i < 100000; i++) {
+        uint64_t b = rnd_pattern();
+#if defined(OSF_NUMERIC_FIXED)
+        check_decode(b, (unsigned)(rnd64() % 63u), "random");
+#elif defined(OSF_NUMERIC_FLOAT)
+        check_decode_f(b, "random");
+        check_decode_f((b & 0x800FFFFFFFFFFFFFull) | ((uint64_t)(1023u - 160u + rnd64() % 300u) << 52),
+                       "random near float range");
+#else
+        {
+            double got = osf__f64_decode(b), want = dbl_of(b);
+            n_decoded++;
+            OSF_CHECK(memcmp(&got, &want, sizeof got) == 0, "double decode of %016llx",
+                      (unsigned long long)b);
+        }
+#endif
+    }
+#if defined(OSF_NUMERIC_FIXED)
+    wide_arith();
+#endif
+    validator();
+    printf("measured %s decode: %lu binary64 patterns compared with the double decode\n",
+           OSF_NUMERIC_NAME, n_decoded);
+    return osf_test_end("test_kinds_decode");
+}

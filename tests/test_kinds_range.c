@@ -1,0 +1,135 @@
+/*
+ * test_kinds_range.c - fixed kind: every integer constant of fsw/osf_fixed.h is the
+ * round-to-nearest Q image of the real value it stands for (osf_config.h limits, Eq. 9
+ * coefficients, the cosine coefficients of osf_internal.h, the fixed-only limits of the
+ * range table), so the fixed validator and kernel use the same numbers as the double
+ * kind; and the cosine and J(Z) kernels against long double over their whole domain.
+ */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "osf_fixed.h"
+#include "osf_test.h"
+
+static long double q_of(long double x, int q)
+{
+    long double v = ldexpl(x, q);
+    return v < 0 ? -floorl(-v + 0.5L) : floorl(v + 0.5L);
+}
+
+#define CHECK_Q(konst, real, q)                                                                   \
+    OSF_CHECK((long double)(konst) == q_of((long double)(real), (q)),                             \
+              "%s = %lld, round(%s x 2^%d) = %.0Lf", #konst, (long long)(konst), #real, (q),    \
+              q_of((long double)(real), (q)))
+
+int main(void)
+{
+    long double worst = 0, at = 0;
+    int i;
+    /* table parameters, Q40 */
+    CHECK_Q(OSF_FX_P_G_MIN, OSF_LIM_G_MIN, 40);
+    CHECK_Q(OSF_FX_P_G_MAX, OSF_LIM_G_MAX, 40);
+    CHECK_Q(OSF_FX_P_MASS_MIN, OSF_LIM_MASS_MIN, 40);
+    CHECK_Q(OSF_FX_P_MASS_MAX, OSF_LIM_MASS_MAX, 40);
+    CHECK_Q(OSF_FX_P_INV_MASS_MIN, 1.0 / OSF_LIM_MASS_MAX, 40);
+    CHECK_Q(OSF_FX_P_ONE, 1.0, 40);
+    CHECK_Q(OSF_FX_P_R_M_MAX, OSF_LIM_R_M_MAX, 40);
+    CHECK_Q(OSF_FX_P_RM_EXT_HI_MAX, 100.0, 40);
+    CHECK_Q(OSF_FX_P_Z_HARD_MIN, OSF_Z_HARD_MIN, 40);
+    CHECK_Q(OSF_FX_P_Z_HARD_MAX, OSF_Z_HARD_MAX, 40);
+    CHECK_Q(OSF_FX_P_V_I_MIN, OSF_LIM_V_I_MIN, 40);
+    CHECK_Q(OSF_FX_P_V_I_MAX, OSF_LIM_V_I_MAX, 40);
+    CHECK_Q(OSF_FX_P_H_MIN, OSF_LIM_H_MIN, 40);
+    CHECK_Q(OSF_FX_P_H_MAX, OSF_LIM_H_MAX, 40);
+    CHECK_Q(OSF_FX_P_D_REF_MIN, OSF_LIM_D_REF_MIN, 40);
+    CHECK_Q(OSF_FX_P_D_REF_MAX, OSF_LIM_D_REF_MAX, 40);
+    CHECK_Q(OSF_FX_P_S_MIN, 0.1, 40); /* fixed-only (range table) */
+    CHECK_Q(OSF_FX_P_S_MAX, OSF_LIM_S_MAX, 40);
+    CHECK_Q(OSF_FX_P_S_MAX, OSF_LIM_S_FB_MAX, 40);
+    CHECK_Q(OSF_FX_P_N_FILL_MIN, OSF_LIM_N_FILL_MIN, 40);
+    CHECK_Q(OSF_FX_P_N_FILL_MAX, OSF_LIM_N_FILL_MAX, 40);
+    CHECK_Q(OSF_FX_P_I_MIN, OSF_LIM_I_MIN, 40);
+    CHECK_Q(OSF_FX_P_I_MAX, OSF_LIM_I_MAX, 40);
+    CHECK_Q(OSF_FX_P_C_Z_MIN, OSF_LIM_C_Z_MIN, 40);
+    CHECK_Q(OSF_FX_P_C_Z_MAX, OSF_LIM_C_Z_MAX, 40);
+    CHECK_Q(OSF_FX_P_C_K_MAX, OSF_LIM_C_K_MAX, 40);
+    CHECK_Q(OSF_FX_P_CK_PRE_MIN, 0.01, 40); /* fixed-only (range table) */
+    CHECK_Q(OSF_FX_P_S_1P5_MAX, OSF_LIM_S_MAX * OSF_LIM_S_MAX, 40);
+    CHECK_Q(OSF_FX_P_HN_MAX, OSF_LIM_H_MAX * OSF_LIM_N_FILL_MAX, 40);
+    /* inputs */
+    CHECK_Q(OSF_FX_V_I_MIN, OSF_LIM_V_I_MIN, OSF_Q_SPEED);
+    CHECK_Q(OSF_FX_V_I_MAX, OSF_LIM_V_I_MAX, OSF_Q_SPEED);
+    CHECK_Q(OSF_FX_RHO_MIN, OSF_LIM_RHO_MIN, OSF_Q_DENSITY);
+    CHECK_Q(OSF_FX_RHO_MAX, OSF_LIM_RHO_MAX, OSF_Q_DENSITY);
+    CHECK_Q(OSF_FX_GAMMA_MAX, OSF_LIM_GAMMA_MAX, OSF_Q_ANGLE);
+    CHECK_Q(OSF_FX_HALF_PI_Q30, OSF_HALF_PI, 30);
+    CHECK_Q(OSF_FX_R_M_MAX, OSF_LIM_R_M_MAX, OSF_Q_RATIO);
+    CHECK_Q(OSF_FX_Z_HARD_MIN, OSF_Z_HARD_MIN, OSF_Q_RATIO);
+    CHECK_Q(OSF_FX_Z_HARD_MAX, OSF_Z_HARD_MAX, OSF_Q_RATIO);
+    CHECK_Q(OSF_FX_Z_HARD_MIN_Q50, OSF_Z_HARD_MIN, 50);
+    CHECK_Q(OSF_FX_Z_HARD_MAX_Q50, OSF_Z_HARD_MAX, 50);
+    CHECK_Q(OSF_FX_ONE_Q30, 1.0, 30);
+    CHECK_Q(OSF_FX_ONE_Q28, 1.0, 28);
+    CHECK_Q(OSF_FX_K_ZC_MAX, 64.0, OSF_Q_K_ZC);
+    CHECK_Q(OSF_FX_K_ZR1_MAX, 16.0, OSF_FXQ_K_ZR1);
+    /* the same polynomials */
+    CHECK_Q(OSF_FX_J1, OSF_J1, 28);
+    CHECK_Q(OSF_FX_J2, OSF_J2, 28);
+    CHECK_Q(OSF_FX_J3, OSF_J3, 28);
+    CHECK_Q(OSF_FX_J4, OSF_J4, 28);
+    CHECK_Q(OSF_FX_COS_C0, OSF_COS_C0, 60);
+    CHECK_Q(OSF_FX_COS_C1, OSF_COS_C1, 60);
+    CHECK_Q(OSF_FX_COS_C2, OSF_COS_C2, 60);
+    CHECK_Q(OSF_FX_COS_C3, OSF_COS_C3, 60);
+    CHECK_Q(OSF_FX_COS_C4, OSF_COS_C4, 60);
+    CHECK_Q(OSF_FX_COS_C5, OSF_COS_C5, 60);
+    /* every Q30 angle step of 2^10 over [0, pi/2]: fixed cosine vs cosl */
+    for (i = 0; i <= OSF_FX_HALF_PI_Q30; i += 1024) {
+        long double x = ldexpl((long double)i, -30);
+        long double e = fabsl(ldexpl((long double)osf__fx_cos_q30(i), -30) - cosl(x));
+        if (e > worst) {
+            worst = e;
+            at = x;
+        }
+    }
+    printf("measured fixed cosine (Q30): worst |error| vs cosl %.3Lg at x = %.6Lf\n", worst, at);
+    OSF_CHECK(worst <= OSF_COS_MAX_ABS_ERR + 1e-9L, "fixed cosine within fit + Q30 rounding");
+    OSF_CHECK(osf__fx_cos_q30(0) == OSF_FX_ONE_Q30 && osf__fx_cos_q30(-5) == OSF_FX_ONE_Q30,
+              "cos(0) = 1, negative angles clamp");
+    OSF_CHECK(osf__fx_cos_q30(OSF_FX_HALF_PI_Q30) == 0 && osf__fx_cos_q30(INT32_MAX) == 0,
+              "cos(pi/2) = 0, beyond clamps");
+    /* narrowing helpers: rounding half away from zero, exact 96-bit product */
+    OSF_CHECK(osf__fx_rshr(3, 1) == 2 && osf__fx_rshr(-3, 1) == -2 && osf__fx_rshr(1, 1) == 1 &&
+                  osf__fx_rshr(-1, 1) == -1 && osf__fx_rshr(5, 2) == 1 && osf__fx_rshr(-6, 2) == -2,
+              "osf__fx_rshr rounds half away from zero");
+    OSF_CHECK(osf__fx_mul64(-(INT64_C(1) << 40), 3, 1) == -3 * (INT64_C(1) << 39) &&
+                  osf__fx_mul64(7, -1, 1) == -4 && osf__fx_mul64(5, 1, 1) == 3 &&
+                  osf__fx_mul64(INT64_C(1) << 61, INT32_MIN, 63) == -(INT64_C(1) << 29) &&
+                  osf__fx_mul64(INT64_MAX, 1, 1) == INT64_C(1) << 62,
+              "osf__fx_mul64 exact cases (sign, half away from zero, extreme operands)");
+    {
+        long double werr = 0;
+        uint64_t s = 88172645463325252ull;
+        for (i = 0; i < 200000; i++) {
+            int64_t a;
+            int32_t b;
+            unsigned n;
+            long double want, got;
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            a = (int64_t)(s >> 2) * ((s & 1u) ? -1 : 1);
+            b = (int32_t)(uint32_t)(s >> 20);
+            n = 33u + (unsigned)(s % 31u);
+            want = (long double)a * (long double)b / ldexpl(1.0L, (int)n);
+            want = want < 0 ? -floorl(-want + 0.5L) : floorl(want + 0.5L);
+            if (fabsl(want) >= 0x1p62L) continue;
+            got = (long double)osf__fx_mul64(a, b, n);
+            werr = fabsl(got - want) > werr ? fabsl(got - want) : werr;
+        }
+        /* long double carries 64 bits: the reference itself is exact only to 2^-64 of |a b| */
+        OSF_CHECK(werr <= 1.0L, "osf__fx_mul64 vs long double: worst %.3Lg LSB", werr);
+    }
+    return osf_test_end("test_kinds_range");
+}

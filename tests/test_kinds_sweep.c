@@ -1,0 +1,403 @@
+/*
+ * test_kinds_sweep.c - accuracy of the build's numeric kind over the validated envelope.
+ *
+ * Reference: an independent long-double implementation of Eqs. 1, 2, 8, 9, 10 from the
+ * image's own binary64 fields (read here byte by byte, not through the flight decoder),
+ * with libm's cosl/powl/sqrtl. Inputs are drawn as doubles; the kind under test gets
+ * them converted to its type (fixed: rounded to the Q format), so the measured error is
+ * end to end, input quantisation included.
+ *
+ * Bounds (issue 3): fixed  C_k, F_max within 1e-4 relative, Z within 1e-5 absolute;
+ *                   float  C_k, F_max within 1e-5 relative (Z within 1e-5 absolute);
+ *                   double 1e-9 relative / absolute (sanity).
+ * Coverage per bundled table: a V_i x rho x gamma grid, 1e5 pseudo-random predict calls
+ * (every profile each), 1e5 pseudo-random osf_profile_at calls over the mass ratio; then
+ * pseudo-random tables anywhere in the validator's limits (the range table's corners),
+ * each swept with random points. Built with UBSan: any signed overflow aborts.
+ *
+ * Usage: test_kinds_sweep GEN_DIR   (reads GEN_DIR/mains.osft and GEN_DIR/drogues.osft)
+ */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "osf.h"
+#include "osf_host.h"
+#include "osf_kind.h"
+#include "osf_test.h"
+
+#if defined(OSF_NUMERIC_FIXED)
+#define TOL_REL 1e-4L
+#define TOL_Z 1e-5L
+#elif defined(OSF_NUMERIC_FLOAT)
+#define TOL_REL 1e-5L
+#define TOL_Z 1e-5L
+#else
+#define TOL_REL 1e-9L
+#define TOL_Z 1e-9L
+#endif
+
+#define N_RANDOM 100000
+#define N_TABLES 2000
+#define N_PER_TABLE 200
+
+/* ---- the image, read independently of fsw ---- */
+typedef struct {
+    long double h, d_ref, s, n_fill, i_chute, c_z, s_fb, i_fb, r_m_test;
+} ref_profile;
+
+typedef struct {
+    unsigned count;
+    long double g, mass, v_i_min, v_i_max, rho_min, rho_max, gamma_max;
+    ref_profile p[OSF_MAX_PROFILES];
+} ref_table;
+
+static long double rdf64(const uint8_t *p)
+{
+    uint64_t u = 0;
+    double d;
+    int i;
+    for (i = 7; i >= 0; i--) {
+        u = (u << 8) | p[i];
+    }
+    memcpy(&d, &u, sizeof d);
+    return (long double)d;
+}
+
+static void ref_from_image(const uint8_t *img, ref_table *r)
+{
+    unsigned k;
+    const uint8_t *h = img + 32;
+    r->count = (unsigned)img[8] | ((unsigned)img[9] << 8);
+    r->g = rdf64(h + 0);
+    r->mass = rdf64(h + 8);
+    r->v_i_min = rdf64(h + 64);
+    r->v_i_max = rdf64(h + 72);
+    r->rho_min = rdf64(h + 80);
+    r->rho_max = rdf64(h + 88);
+    r->gamma_max = rdf64(h + 96);
+    for (k = 0; k < r->count; k++) {
+        const uint8_t *f = img + OSF_IMAGE_HEADER_BYTES + k * OSF_IMAGE_PROFILE_BYTES + 32;
+        ref_profile *p = &r->p[k];
+        p->h = rdf64(f + 0);
+        p->d_ref = rdf64(f + 8);
+        p->s = rdf64(f + 16);
+        p->n_fill = rdf64(f + 24);
+        p->i_chute = rdf64(f + 32);
+        p->c_z = rdf64(f + 40);
+        p->s_fb = rdf64(f + 48);
+        p->i_fb = rdf64(f + 56);
+        p->r_m_test = rdf64(f + 64);
+    }
+}
+
+typedef struct {
+    long double r_m, z, c_k, f;
+} ref_out;
+
+static long double ref_j(long double z)
+{
+    if (z < 0) {
+        return 1.0L - 1.813L * z;
+    }
+    return 1.0L - 1.813L * z + 1.6522L * z * z - 0.4933L * z * z * z - 0.1205L * z * z * z * z;
+}
+
+/* Eqs. 2, 10, 9, 8, 1; r_m < 0: from rho (Eq. 2), else the given mass ratio. */
+static ref_out ref_eval(const ref_table *t, unsigned k, long double v, long double rho,
+                        long double gam, long double r_m)
+{
+    const ref_profile *p = &t->p[k];
+    ref_out o;
+    long double j;
+    o.r_m = (r_m < 0) ? rho * powl(p->s, 1.5L) / t->mass : r_m;
+    o.z = p->h * p->n_fill * (p->c_z * o.r_m - t->g * p->d_ref * cosl(gam) / (v * v));
+    j = ref_j(o.z);
+    o.c_k = (2.0L * sqrtl(p->s) / p->d_ref - p->s_fb * p->i_fb / p->s) * p->c_z / p->i_chute * j;
+    o.f = 0.5L * rho * v * v * p->s * o.c_k;
+    return o;
+}
+
+/* ---- worst errors, with where ---- */
+typedef struct {
+    long double err;
+    char where[200];
+} worst;
+
+static worst w_ck, w_f, w_z, w_rm, w_env;
+
+static void note(worst *w, long double e, const char *tab, unsigned k, double v, double rho,
+                 double gam, double rm)
+{
+    if (e > w->err) {
+        w->err = e;
+        int n = snprintf(w->where, sizeof w->where, "%s profile %u, V_i %.6g m/s, rho %.6g "
+                         "kg/m^3, gamma %.6g rad", tab, k, v, rho, gam);
+        if (rm >= 0 && n > 0 && (size_t)n < sizeof w->where) {
+            snprintf(w->where + n, sizeof w->where - (size_t)n, ", R_m %.6g (osf_profile_at)", rm);
+        }
+    }
+}
+
+static long double rel(long double got, long double want)
+{
+    long double d = fabsl(got - want);
+    return want != 0 ? d / fabsl(want) : d;
+}
+
+static unsigned long fails_ck, fails_f, fails_z, n_points, n_profiles;
+
+/* Compare one profile result against the reference. */
+static void check_profile(const char *tab, unsigned k, const osf_profile_result *r,
+                          const ref_out *o, double v, double rho, double gam, double rm)
+{
+    long double e_ck = rel((long double)osfh_d_ratio(r->c_k), o->c_k);
+    long double e_f = rel((long double)osfh_d_force(r->f_max), o->f);
+    long double e_z = fabsl((long double)osfh_d_ratio(r->z) - o->z);
+    long double e_rm = rel((long double)osfh_d_ratio(r->r_m), o->r_m);
+    note(&w_ck, e_ck, tab, k, v, rho, gam, rm);
+    note(&w_f, e_f, tab, k, v, rho, gam, rm);
+    note(&w_z, e_z, tab, k, v, rho, gam, rm);
+    note(&w_rm, e_rm, tab, k, v, rho, gam, rm);
+    n_profiles++;
+    if (!(e_ck <= TOL_REL)) {
+        if (fails_ck++ < 5) OSF_CHECK(0, "%s p%u V %.9g rho %.9g g %.9g: C_k %.9Lg want %.9Lg", tab,
+                                      k, v, rho, gam, (long double)osfh_d_ratio(r->c_k), o->c_k);
+    }
+    if (!(e_f <= TOL_REL)) {
+        if (fails_f++ < 5) OSF_CHECK(0, "%s p%u V %.9g rho %.9g g %.9g: F %.9Lg want %.9Lg", tab, k,
+                                     v, rho, gam, (long double)osfh_d_force(r->f_max), o->f);
+    }
+    if (!(e_z <= TOL_Z)) {
+        if (fails_z++ < 5) OSF_CHECK(0, "%s p%u V %.9g rho %.9g g %.9g: Z %.9Lg want %.9Lg", tab, k,
+                                     v, rho, gam, (long double)osfh_d_ratio(r->z), o->z);
+    }
+}
+
+/* One predict call at (v, rho, gam), every profile and the envelope checked. */
+static void point(const char *tab, const osf_table *t, const ref_table *rt, double v, double rho,
+                  double gam)
+{
+    static osf_result res;
+    osf_input in;
+    osf_status st;
+    unsigned k;
+    long double mx = 0, mn = 0, sum = 0;
+    in.v_i_mps = osfh_speed(v);
+    in.rho_kgpm3 = osfh_density(rho);
+    in.gamma_from_vertical_rad = osfh_angle(gam);
+    st = osf_predict(t, &in, &res);
+    n_points++;
+    if (st != OSF_OK) {
+        OSF_CHECK(0, "%s: predict V %.9g rho %.9g gamma %.9g inside the envelope: %s", tab, v, rho,
+                  gam, osf_status_name(st));
+        return;
+    }
+    for (k = 0; k < rt->count; k++) {
+        ref_out o = ref_eval(rt, k, v, rho, gam, -1);
+        check_profile(tab, k, &res.profile[k], &o, v, rho, gam, -1);
+        mx = (k == 0 || o.f > mx) ? o.f : mx;
+        mn = (k == 0 || o.f < mn) ? o.f : mn;
+        sum += o.f;
+    }
+    {
+        long double e = rel((long double)osfh_d_force(res.envelope.max), mx);
+        long double e2 = rel((long double)osfh_d_force(res.envelope.min), mn);
+        long double e3 = rel((long double)osfh_d_force(res.envelope.mean), sum / rt->count);
+        e = e2 > e ? e2 : e;
+        e = e3 > e ? e3 : e;
+        note(&w_env, e, tab, 0, v, rho, gam, -1);
+        if (!(e <= TOL_REL)) {
+            OSF_CHECK(0, "%s V %.9g rho %.9g gamma %.9g: envelope off by %.3Lg", tab, v, rho, gam, e);
+        }
+    }
+}
+
+/* xorshift64*: reproducible pseudo-random numbers */
+static uint64_t rng_state = 0x9E3779B97F4A7C15ull;
+static double urand(void)
+{
+    rng_state ^= rng_state >> 12;
+    rng_state ^= rng_state << 25;
+    rng_state ^= rng_state >> 27;
+    return (double)((rng_state * 2685821657736338717ull) >> 11) * (1.0 / 9007199254740992.0);
+}
+static double uniform(double a, double b) { return a + (b - a) * urand(); }
+static double loguni(double a, double b) { return a * pow(b / a, urand()); }
+
+static void sweep_table(const char *tab, const osf_table *t, const ref_table *rt, long n_random,
+                        int grid, long n_rm)
+{
+    double vmin = (double)rt->v_i_min, vmax = (double)rt->v_i_max;
+    double rmin = (double)rt->rho_min, rmax = (double)rt->rho_max;
+    double gmax = (double)rt->gamma_max;
+    long i;
+    if (grid) {
+        int a, b, c;
+        for (a = 0; a <= 8; a++)
+            for (b = 0; b <= 8; b++)
+                for (c = 0; c <= 6; c++)
+                    point(tab, t, rt, vmin + (vmax - vmin) * a / 8.0, rmin + (rmax - rmin) * b / 8.0,
+                          gmax * c / 6.0);
+    }
+    for (i = 0; i < n_random; i++) {
+        point(tab, t, rt, uniform(vmin, vmax), uniform(rmin, rmax), uniform(0.0, gmax));
+    }
+    /* mass ratio sweep: osf_profile_at with R_m log-uniform over (0, 10] */
+    for (i = 0; i < n_rm; i++) {
+        unsigned k = (unsigned)(urand() * rt->count) % rt->count;
+        double v = uniform(vmin, vmax), rho = uniform(rmin, rmax), gam = uniform(0.0, gmax);
+        double rm = loguni(1e-4, (double)OSF_LIM_R_M_MAX);
+        osf_profile_result pr;
+        osf_input in;
+        osf_status st;
+        ref_out o = ref_eval(rt, k, v, rho, gam, rm);
+        in.v_i_mps = osfh_speed(v);
+        in.rho_kgpm3 = osfh_density(rho);
+        in.gamma_from_vertical_rad = osfh_angle(gam);
+        st = osf_profile_at(t, k, &in, osfh_ratio(rm), &pr);
+        if (o.z < OSF_Z_HARD_MIN + 1e-6L || o.z > OSF_Z_HARD_MAX - 1e-6L) {
+            /* outside the computable range (up to rounding at the edge): refused */
+            if (o.z < OSF_Z_HARD_MIN - 1e-6L || o.z > OSF_Z_HARD_MAX + 1e-6L) {
+                OSF_CHECK(st == OSF_E_Z_RANGE, "%s p%u R_m %.9g: Z %.6Lg refused, got %s", tab, k,
+                          rm, o.z, osf_status_name(st));
+            }
+            continue;
+        }
+        if (st != OSF_OK) {
+            OSF_CHECK(0, "%s p%u R_m %.9g Z %.6Lg: %s", tab, k, rm, o.z, osf_status_name(st));
+            continue;
+        }
+        check_profile(tab, k, &pr, &o, v, rho, gam, rm);
+    }
+}
+
+static uint8_t *load_image(const char *dir, const char *name, size_t *len)
+{
+    char path[4096], err[256];
+    uint8_t *img;
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    img = osfh_read_file(path, OSF_IMAGE_MAX_BYTES, len, err, sizeof err);
+    OSF_CHECK(img != NULL, "read %s: %s", path, err);
+    return img;
+}
+
+static void report(const char *what, const worst *w, const char *unit)
+{
+    printf("worst %s %s: %.3Lg at %s\n", OSF_NUMERIC_NAME, what, w->err, w->where[0] ? w->where : "-");
+    (void)unit;
+}
+
+/* Random tables anywhere inside the validator's limits; those the kind accepts are swept. */
+static void random_tables(void)
+{
+    static osfh_table ht;
+    static uint8_t img[OSF_IMAGE_MAX_BYTES];
+    static osf_table t;
+    static ref_table rt;
+    int n, accepted = 0;
+    for (n = 0; n < N_TABLES; n++) {
+        unsigned k, count = 1u + (unsigned)(urand() * 4);
+        size_t len;
+        osf_diag d;
+        osfh_table_defaults(&ht);
+        snprintf(ht.stage, sizeof ht.stage, "rand%d", n);
+        ht.units = 0;
+        ht.g = loguni(OSF_LIM_G_MIN, OSF_LIM_G_MAX);
+        ht.mass = loguni(OSF_LIM_MASS_MIN, OSF_LIM_MASS_MAX);
+        ht.v_i_min = loguni(OSF_LIM_V_I_MIN, OSF_LIM_V_I_MAX);
+        ht.v_i_max = uniform(ht.v_i_min, OSF_LIM_V_I_MAX);
+        ht.rho_min = loguni(OSF_LIM_RHO_MIN, OSF_LIM_RHO_MAX);
+        ht.rho_max = uniform(ht.rho_min, OSF_LIM_RHO_MAX);
+        ht.gamma_max = uniform(0.0, OSF_LIM_GAMMA_MAX);
+        if (urand() < 0.2) {
+            ht.v_i_min = OSF_LIM_V_I_MIN;
+            ht.v_i_max = OSF_LIM_V_I_MAX;
+            ht.rho_min = OSF_LIM_RHO_MIN;
+            ht.rho_max = OSF_LIM_RHO_MAX;
+            ht.gamma_max = OSF_LIM_GAMMA_MAX;
+        }
+        ht.count = count;
+        for (k = 0; k < count; k++) {
+            osfh_profile *p = &ht.p[k];
+            memset(p, 0, sizeof *p);
+            snprintf(p->test, sizeof p->test, "T%d", n);
+            snprintf(p->member, sizeof p->member, "M%u", k);
+            p->h = loguni(OSF_LIM_H_MIN, OSF_LIM_H_MAX);
+            p->d_ref = loguni(OSF_LIM_D_REF_MIN, OSF_LIM_D_REF_MAX);
+            p->s = loguni(0.1, OSF_LIM_S_MAX);
+            p->n_fill = loguni(OSF_LIM_N_FILL_MIN, OSF_LIM_N_FILL_MAX);
+            p->i_chute = loguni(OSF_LIM_I_MIN, OSF_LIM_I_MAX);
+            p->c_z = loguni(OSF_LIM_C_Z_MIN, OSF_LIM_C_Z_MAX);
+            p->s_fb = urand() < 0.5 ? 0.0 : loguni(0.01, p->s);
+            p->i_fb = p->s_fb > 0 ? uniform(0.0, OSF_LIM_I_MAX) : 0.0;
+            p->r_m_test = loguni(1e-3, 1.0);
+            p->v_i_test = uniform(OSF_LIM_V_I_MIN, OSF_LIM_V_I_MAX);
+            p->c_k_test = uniform(0.1, 3.0);
+            p->cos_gamma_test = 1.0;
+        }
+        len = osfh_image_encode(&ht, img, sizeof img);
+        if (len == 0 || osf_table_load(img, len, &t, &d) != OSF_OK) {
+            continue; /* outside the envelope the validator accepts (e.g. Z range) */
+        }
+        accepted++;
+        ref_from_image(img, &rt);
+        sweep_table("random", &t, &rt, N_PER_TABLE, 0, N_PER_TABLE / 4);
+    }
+    printf("measured random tables: %d of %d accepted by the %s validator and swept\n", accepted,
+           N_TABLES, OSF_NUMERIC_NAME);
+    OSF_CHECK(accepted >= N_TABLES / 20, "enough random tables accepted (%d)", accepted);
+}
+
+int main(int argc, char **argv)
+{
+    static osf_table t;
+    static ref_table rt;
+    const char *names[2] = {"mains.osft", "drogues.osft"};
+    int i;
+    if (argc != 2) {
+        fprintf(stderr, "usage: test_kinds_sweep GEN_DIR\n");
+        return 2;
+    }
+    for (i = 0; i < 2; i++) {
+        size_t len = 0;
+        osf_diag d;
+        uint8_t *img = load_image(argv[1], names[i], &len);
+        osf_status st;
+        if (img == NULL) continue;
+        st = osf_table_load(img, len, &t, &d);
+        OSF_CHECK(st == OSF_OK, "%s loads in the %s kind: %s", names[i], OSF_NUMERIC_NAME,
+                  osf_status_name(st));
+        if (st == OSF_OK) {
+            ref_from_image(img, &rt);
+            sweep_table(names[i], &t, &rt, N_RANDOM, 1, N_RANDOM);
+        }
+        free(img);
+    }
+    printf("measured bundled tables: %lu predict calls, %lu profile evaluations\n", n_points,
+           n_profiles);
+    report("C_k relative error (bundled)", &w_ck, "");
+    report("F_max relative error (bundled)", &w_f, "");
+    report("Z absolute error (bundled)", &w_z, "");
+    report("R_m relative error (bundled; fixed: Q26 input quantisation of osf_profile_at)", &w_rm, "");
+    report("envelope relative error (bundled)", &w_env, "");
+    OSF_CHECK(fails_ck == 0 && fails_f == 0 && fails_z == 0,
+              "bundled: %lu C_k, %lu F_max, %lu Z points outside the bounds", fails_ck, fails_f,
+              fails_z);
+    memset(&w_ck, 0, sizeof w_ck);
+    memset(&w_f, 0, sizeof w_f);
+    memset(&w_z, 0, sizeof w_z);
+    memset(&w_rm, 0, sizeof w_rm);
+    memset(&w_env, 0, sizeof w_env);
+    fails_ck = fails_f = fails_z = 0;
+    random_tables();
+    report("C_k relative error (random tables)", &w_ck, "");
+    report("F_max relative error (random tables)", &w_f, "");
+    report("Z absolute error (random tables)", &w_z, "");
+    OSF_CHECK(fails_ck == 0 && fails_f == 0 && fails_z == 0,
+              "random tables: %lu C_k, %lu F_max, %lu Z points outside the bounds", fails_ck,
+              fails_f, fails_z);
+    return osf_test_end("test_kinds_sweep");
+}
