@@ -36,9 +36,10 @@
  *  rho_min/max                  i32 Q30    0.01       1.6        1.25
  *  gamma_max                    i32 Q30    0          pi/2       1.27
  *  ---- kernel constants, per profile (derived at load in osf_fxw, rounded once) -------
- *  k_rm1 = rho_max S^1.5 / m    i32 Q26    >0         10 *       3.2
+ *  rho_ref = 2^(1 - rho_shift)  (table)    rho_max <  rho_ref <= 2 rho_max   (a power of 2)
+ *  k_rm1 = rho_ref S^1.5 / m    i32 Q26    >0         20         1.6   (R_m(rho_max) <= 10 *)
  *  k_zc  = H n_fill C_z         i32 Q24    >0         64 *       2
- *  k_zr1 = k_zc k_rm1           i32 Q26    0          16 *       2
+ *  k_zr1 = k_zc k_rm1           i32 Q25    0          32         2     (at rho_max <= 16 *)
  *  k_zg1 = hn g D_ref/v_min^2   i32 Q26    >0         18         1.78  (Z >= -2 at the
  *                                                                  envelope corner)
  *  k_ck                         i32 Q28    0.01 *     5          1.6
@@ -50,17 +51,18 @@
  *  fk = qs k_ck                 i64 Q32    1.25e-4    1.28e9     1.68
  *  F_max = fk J                 i64 Q30    1.27e-5    5.92e9     1.45
  *  F sum (mean): sum(F >> 10)   u64 Q20    0          1024 x 5.92e9  2.9 (1024 profiles)
- *  rho' = rho / rho_max         i32 Q30    0.00625    1          2
- *  r = v_i_min / V_i            i32 Q30    0.0125     1          2
+ *  rho1 = rho / rho_ref         i32 Q31    0.0031     <1         1     (= rho << rho_shift,
+ *                                                                  exact, no division)
+ *  r = v_i_min / V_i            i32 Q30    0.0125     1          2     (31-step division)
  *  r2 = r^2                     i32 Q30    1.6e-4     1          2
  *  x2 = gamma^2                 i64 Q60    0          2.47       3.24  (exact)
  *  t = gamma^2                  i32 Q29    0          2.47       1.62
  *  cos Horner partials          i64 Q60    -0.5       1          8
  *  cos(gamma)                   i32 Q30    0          1          2
- *  u' = r2 cos                  i32 Q30    0          1          2
- *  R_m = k_rm1 rho'             i64 Q56 -> i32 Q26   0    10     12.8 / 3.2
- *  A = k_zr1 rho'               i64 Q56    0          16         8
- *  B = k_zg1 u'                 i64 Q56    0          18         7.1
+ *  u1 = r2 cos                  i32 Q30    0          1          2
+ *  R_m = k_rm1 rho1             i64 Q57 -> i32 Q26   0    10     6.4 / 3.2
+ *  A = k_zr1 rho1               i64 Q56    0          16         8
+ *  B = k_zg1 u1                 i64 Q56    0          18         7.1
  *  Z = A - B                    i64 Q56    -18        16         7.1   (envelope: [-2, 1.2])
  *  Z                            i32 Q26    -2         1.2        16
  *  J Horner partials (Z >= 0)   i32 Q28    -1.813     1.652      4.4   (products i64 Q54)
@@ -88,14 +90,15 @@
 #define OSF_FXQ_V2 44     /* V_i^2 and qv */
 #define OSF_FXQ_QS 34     /* qv k_f */
 #define OSF_FXQ_FK 32     /* qv k_f k_ck */
-#define OSF_FXQ_UNIT 30   /* rho', r, r2, cos, u' */
+#define OSF_FXQ_UNIT 30   /* r, r2, cos, u1 */
+#define OSF_FXQ_RHO1 31   /* rho / rho_ref */
 #define OSF_FXQ_T 29      /* gamma^2 for the cosine Horner */
 #define OSF_FXQ_POLY 60   /* cosine Horner partials */
 #define OSF_FXQ_J 28      /* J(Z) and its Horner partials */
 #define OSF_FXQ_Z56 56    /* A, B, Z in osf_predict */
 #define OSF_FXQ_Z50 50    /* A, B, Z in osf_profile_at */
 #define OSF_FXQ_K_RM1 OSF_Q_RATIO
-#define OSF_FXQ_K_ZR1 OSF_Q_RATIO
+#define OSF_FXQ_K_ZR1 25
 #define OSF_FXQ_K_ZG1 OSF_Q_RATIO
 
 /* ---- Validator limits, each = round(limit x 2^Q) of osf_config.h (or the fixed-only
@@ -167,20 +170,50 @@
  * double kind uses 1e-9; the wide arithmetic below is exact to 2^-62). */
 #define OSF_FX_RTOL_LOG2 30
 
-/* ---- Narrowing helpers (per-call path) ----
- * Scaling and overflow: x / 2^n rounded half away from zero, computed on the magnitude
- * (|x| <= 2^63, + 2^(n-1) cannot wrap a uint64); n in [1, 62]. The result is smaller
- * than x in magnitude, so it always fits. */
-int64_t osf__fx_rshr(int64_t x, uint32_t n);
+/* ---- Narrowing helpers (per-call path), inline so constant shifts fold ---- */
 
-/* Scaling and overflow: round(a b / 2^n), a, b int32 so a b is exact in int64
- * (|a b| <= 2^62); n in [1, 62]. */
-int64_t osf__fx_mul(int32_t a, int32_t b, uint32_t n);
+/* Scaling and overflow: round(x / 2^n), to nearest with ties toward +inf, for
+ * |x| < 2^62 and n in [1, 62]. Computed on u = x + 2^(n-1) + 2^63, which is a
+ * non-negative value below 2^64, as an unsigned number: no right shift of a negative
+ * value, no signed overflow; u >> n carries the bias as 2^(63-n), subtracted exactly. */
+static inline int64_t osf__fx_rnd(int64_t x, uint32_t n)
+{
+    uint64_t u = (uint64_t)x + (UINT64_C(1) << (n - 1u)) + (UINT64_C(1) << 63);
+    return (int64_t)(u >> n) - (int64_t)(UINT64_C(1) << (63u - n));
+}
 
-/* Scaling and overflow: round(a b / 2^n) for a 64-bit a and 32-bit b, through a 96-bit
- * product in two 32x32->64 partial products; n in [1, 63]. The caller guarantees (range
- * table) |a b / 2^n| < 2^62. */
+/* Scaling and overflow: round(a b / 2^n); a b is exact in int64 (|a b| <= 2^62). */
+static inline int64_t osf__fx_mul(int32_t a, int32_t b, uint32_t n)
+{
+    return osf__fx_rnd((int64_t)a * (int64_t)b, n);
+}
+
+/* Scaling and overflow: round(a b / 2^n) for non-negative a < 2^63, b < 2^32 (the F_max
+ * chain, all positive), n in [1, 63]: the 96-bit product from two 32x32->64 products,
+ * 2^(n-1) added with carry into the high word; the caller guarantees (range table) a
+ * result below 2^63. Ties round up. */
+static inline uint64_t osf__fx_mulu(uint64_t a, uint32_t b, uint32_t n)
+{
+    uint64_t p_hi = (a >> 32) * (uint64_t)b;          /* < 2^63 */
+    uint64_t p_lo = (a & 0xFFFFFFFFu) * (uint64_t)b;  /* < 2^64 */
+    uint64_t mid = (p_lo >> 32) + (p_hi & 0xFFFFFFFFu); /* < 2^33 */
+    uint64_t lo = (mid << 32) | (p_lo & 0xFFFFFFFFu);
+    uint64_t hi = (p_hi >> 32) + (mid >> 32);
+    uint64_t half = UINT64_C(1) << (n - 1u);
+    lo += half;
+    hi += (lo < half) ? 1u : 0u;
+    return (hi << (64u - n)) | (lo >> n);
+}
+
+/* Scaling and overflow: round(a b / 2^n) for signed a (|a| <= 2^63) and b, through the
+ * unsigned 96-bit product of the magnitudes (ties away from zero); n in [1, 63], the
+ * caller guarantees |result| < 2^62. Out of line: the cosine Horner only. */
 int64_t osf__fx_mul64(int64_t a, int32_t b, uint32_t n);
+
+/* Scaling and overflow: round(a 2^30 / b) for 0 < a <= b < 2^31, in 32-bit operations
+ * only (no 64-bit division helper): 31 restoring steps, the remainder stays below
+ * 2b < 2^32; the quotient is at most 2^30. A fixed number of steps. */
+int32_t osf__fx_div_q30(uint32_t a, uint32_t b);
 
 /* cos(x), x in Q30 clamped to [0, pi/2], result Q30 in [0, 2^30]. */
 int32_t osf__fx_cos_q30(int32_t x_q30);

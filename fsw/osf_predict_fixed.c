@@ -9,33 +9,27 @@
 
 /* ---------------------------------------------------------------- helpers */
 
-int64_t osf__fx_rshr(int64_t x, uint32_t n)
-{
-    uint64_t mag = (x < 0) ? (0u - (uint64_t)x) : (uint64_t)x;
-    uint64_t r = (mag + (UINT64_C(1) << (n - 1u))) >> n;
-    return (x < 0) ? -(int64_t)r : (int64_t)r;
-}
-
-int64_t osf__fx_mul(int32_t a, int32_t b, uint32_t n)
-{
-    return osf__fx_rshr((int64_t)a * (int64_t)b, n);
-}
-
 int64_t osf__fx_mul64(int64_t a, int32_t b, uint32_t n)
 {
     uint64_t ua = (a < 0) ? (0u - (uint64_t)a) : (uint64_t)a;
     uint64_t ub = (b < 0) ? (uint64_t)(0u - (uint32_t)b) : (uint64_t)(uint32_t)b;
-    uint64_t p_hi = (ua >> 32) * ub;          /* < 2^32 x 2^31 = 2^63 */
-    uint64_t p_lo = (ua & 0xFFFFFFFFu) * ub;  /* < 2^63 */
-    /* 128-bit (hi:lo) = p_hi 2^32 + p_lo + 2^(n-1) */
-    uint64_t lo = p_lo + (p_hi << 32);
-    uint64_t hi = (p_hi >> 32) + ((lo < p_lo) ? 1u : 0u);
-    uint64_t half = UINT64_C(1) << (n - 1u);
-    uint64_t r;
-    lo += half;
-    hi += (lo < half) ? 1u : 0u;
-    r = (hi << (64u - n)) | (lo >> n); /* n in [1, 63]; |result| < 2^62 (range table) */
+    uint64_t r = osf__fx_mulu(ua, (uint32_t)ub, n); /* |result| < 2^62 (caller) */
     return ((a < 0) != (b < 0)) ? -(int64_t)r : (int64_t)r;
+}
+
+int32_t osf__fx_div_q30(uint32_t a, uint32_t b)
+{
+    uint32_t rem = a;
+    uint32_t q = 0u;
+    uint32_t i;
+    for (i = 0u; i < 31u; i++) { /* quotient bits 2^0 .. 2^-30 */
+        uint32_t bit = (rem >= b) ? 1u : 0u;
+        rem -= b & (0u - bit);
+        q = (q << 1) | bit;
+        rem <<= 1; /* rem < b < 2^31 before: < 2^32 */
+    }
+    q += (rem >= b) ? 1u : 0u; /* rem is now 2 x remainder: round half up */
+    return (int32_t)q;
 }
 
 /*
@@ -54,14 +48,14 @@ int32_t osf__fx_cos_q30(int32_t x_q30)
     int64_t c;    /* Q30 */
     x = (x < OSF_FX_HALF_PI_Q30) ? x : OSF_FX_HALF_PI_Q30;
     x2 = (int64_t)x * (int64_t)x;
-    t = (int32_t)osf__fx_rshr(x2, 2u * OSF_FXQ_UNIT - OSF_FXQ_T);
+    t = (int32_t)osf__fx_rnd(x2, 2u * OSF_FXQ_UNIT - OSF_FXQ_T);
     p = OSF_FX_COS_C5;
     p = OSF_FX_COS_C4 + osf__fx_mul64(p, t, OSF_FXQ_T);
     p = OSF_FX_COS_C3 + osf__fx_mul64(p, t, OSF_FXQ_T);
     p = OSF_FX_COS_C2 + osf__fx_mul64(p, t, OSF_FXQ_T);
     p = OSF_FX_COS_C1 + osf__fx_mul64(p, t, OSF_FXQ_T);
     p = OSF_FX_COS_C0 + osf__fx_mul64(p, t, OSF_FXQ_T);
-    c = osf__fx_rshr(p, OSF_FXQ_POLY - OSF_FXQ_UNIT);
+    c = osf__fx_rnd(p, OSF_FXQ_POLY - OSF_FXQ_UNIT);
     c = (c > 0) ? c : 0;
     c = (c < OSF_FX_ONE_Q30) ? c : OSF_FX_ONE_Q30;
     return (int32_t)c;
@@ -70,15 +64,15 @@ int32_t osf__fx_cos_q30(int32_t x_q30)
 /* Public cosine: Q30 angle in, Q26 ratio out (rounded). */
 osf_ratio osf_cos(osf_angle x)
 {
-    return (osf_ratio)osf__fx_rshr(osf__fx_cos_q30(x), OSF_FXQ_UNIT - OSF_Q_RATIO);
+    return (osf_ratio)osf__fx_rnd(osf__fx_cos_q30(x), OSF_FXQ_UNIT - OSF_Q_RATIO);
 }
 
 /* ---------------------------------------------------------------- per call */
 
 /* Per-call terms shared by every profile. */
 typedef struct {
-    int64_t qv;    /* rho V_i^2, Pa, Q44 */
-    int32_t rho1;  /* rho / rho_max, Q30 */
+    uint64_t qv;   /* rho V_i^2, Pa, Q44 */
+    int32_t rho1;  /* rho / rho_ref, Q31 */
     int32_t u1;    /* cos(gamma) (v_i_min / V_i)^2, Q30 */
 } call_terms;
 
@@ -100,25 +94,19 @@ static osf_status check_input(const osf_table *t, const osf_input *in)
 /*
  * Scaling and overflow (inputs validated: v_i_min <= V <= v_i_max <= 400, 0 < rho <=
  * rho_max <= 1.6): V^2 exact in Q44 (<= 1.6e5, headroom 3.3); qv = V^2 rho back to Q44
- * (<= 2.56e5, headroom 2); rho1 = rho/rho_max and r = v_i_min/V are in (0, 1] by the
- * checks, Q30 by a rounded 64/32 division ((x << 30) < 2^61); r^2 and r^2 cos rounded
- * back to Q30, both in [0, 1].
+ * (<= 2.56e5, headroom 2); rho1 = rho << rho_shift is rho / rho_ref exactly in Q31
+ * (< 1 since rho <= rho_max < rho_ref); r = v_i_min / V in (0, 1] Q30 by the 32-bit
+ * division; r^2 and r^2 cos rounded back to Q30, both in [0, 1].
  */
 static call_terms terms(const osf_table *t, const osf_input *in)
 {
     call_terms c;
-    uint64_t v = (uint64_t)(uint32_t)in->v_i_mps;               /* Q22 */
-    uint64_t rmax = (uint64_t)(uint32_t)t->rho_max;              /* Q30 */
-    uint64_t num;
-    int64_t v2 = (int64_t)in->v_i_mps * (int64_t)in->v_i_mps;    /* Q44 */
-    int32_t r;
-    int32_t r2;
-    c.qv = osf__fx_mul64(v2, in->rho_kgpm3, OSF_Q_DENSITY);
-    num = ((uint64_t)(uint32_t)in->rho_kgpm3 << OSF_FXQ_UNIT) + rmax / 2u;
-    c.rho1 = (int32_t)(num / rmax);
-    num = ((uint64_t)(uint32_t)t->v_i_min << OSF_FXQ_UNIT) + v / 2u;
-    r = (int32_t)(num / v);
-    r2 = (int32_t)osf__fx_mul(r, r, OSF_FXQ_UNIT);
+    uint32_t v = (uint32_t)in->v_i_mps;                          /* Q22, > 0 */
+    uint64_t v2 = (uint64_t)v * (uint64_t)v;                     /* Q44 */
+    int32_t r = osf__fx_div_q30((uint32_t)t->v_i_min, v);
+    int32_t r2 = (int32_t)osf__fx_mul(r, r, OSF_FXQ_UNIT);
+    c.qv = osf__fx_mulu(v2, (uint32_t)in->rho_kgpm3, OSF_Q_DENSITY);
+    c.rho1 = (int32_t)((uint32_t)in->rho_kgpm3 << t->rho_shift);
     c.u1 = (int32_t)osf__fx_mul(r2, osf__fx_cos_q30(in->gamma_from_vertical_rad), OSF_FXQ_UNIT);
     return c;
 }
@@ -142,17 +130,14 @@ static int32_t j_of_z(int32_t z)
     return OSF_FX_ONE_Q28 + (int32_t)osf__fx_mul(z, p, OSF_Q_RATIO);
 }
 
-/* Flags: R_m and Z (Q26) widened exactly to the table parameters' Q40 (x 2^14). */
+/* Flags: R_m and Z (Q26) against the table's Q26 copies of its thresholds. */
 static uint32_t flags_of(const osf_table *t, osf_ratio r_m, osf_ratio z)
 {
-    const int64_t scale = INT64_C(1) << (OSF_Q_PARAM - OSF_Q_RATIO);
-    int64_t r = (int64_t)r_m * scale;
-    int64_t zz = (int64_t)z * scale;
     uint32_t f = 0u;
-    f |= (r > t->rm_cutoff) ? OSF_FLAG_RM_ABOVE_CUTOFF : 0u;
-    f |= (r < t->rm_lo || r > t->rm_hi) ? OSF_FLAG_RM_EXTRAPOLATED : 0u;
-    f |= (zz < t->z_fit_min) ? OSF_FLAG_Z_BELOW_FIT : 0u;
-    f |= (zz >= t->z_fit_max) ? OSF_FLAG_Z_ABOVE_FIT : 0u;
+    f |= (r_m > t->fl_rm_cutoff) ? OSF_FLAG_RM_ABOVE_CUTOFF : 0u;
+    f |= (r_m < t->fl_rm_lo || r_m > t->fl_rm_hi) ? OSF_FLAG_RM_EXTRAPOLATED : 0u;
+    f |= (z < t->fl_z_min) ? OSF_FLAG_Z_BELOW_FIT : 0u;
+    f |= (z >= t->fl_z_max) ? OSF_FLAG_Z_ABOVE_FIT : 0u;
     return f;
 }
 
@@ -162,17 +147,17 @@ static uint32_t flags_of(const osf_table *t, osf_ratio r_m, osf_ratio z)
  * precision all the way: qs = qv k_f (Q34, <= 2.56e8), fk = qs k_ck (Q32, <= 1.28e9),
  * F = fk J (Q30, <= 5.92e9, headroom 1.45), each by osf__fx_mul64.
  */
-static void eval(const osf_table *t, const osf_profile *p, const call_terms *c, int32_t r_m,
-                 int32_t z, osf_profile_result *out)
+static inline void eval(const osf_table *t, const osf_profile *p, const call_terms *c,
+                        int32_t r_m, int32_t z, osf_profile_result *out)
 {
-    int32_t j = j_of_z(z); /* Q28 */
-    int64_t qs = osf__fx_mul64(c->qv, p->k_f, OSF_FXQ_V2 + OSF_Q_K_F - OSF_FXQ_QS);
-    int64_t fk = osf__fx_mul64(qs, p->k_ck, OSF_FXQ_QS + OSF_Q_K_CK - OSF_FXQ_FK);
+    int32_t j = j_of_z(z); /* Q28, > 0 */
+    uint64_t qs = osf__fx_mulu(c->qv, (uint32_t)p->k_f, OSF_FXQ_V2 + OSF_Q_K_F - OSF_FXQ_QS);
+    uint64_t fk = osf__fx_mulu(qs, (uint32_t)p->k_ck, OSF_FXQ_QS + OSF_Q_K_CK - OSF_FXQ_FK);
     out->r_m = r_m;
     out->z = z;
-    out->j = (osf_ratio)osf__fx_rshr(j, OSF_FXQ_J - OSF_Q_RATIO);
+    out->j = (osf_ratio)osf__fx_rnd(j, OSF_FXQ_J - OSF_Q_RATIO);
     out->c_k = (osf_ratio)osf__fx_mul(p->k_ck, j, OSF_Q_K_CK + OSF_FXQ_J - OSF_Q_RATIO);
-    out->f_max = osf__fx_mul64(fk, j, OSF_FXQ_FK + OSF_FXQ_J - OSF_Q_FORCE);
+    out->f_max = (osf_force)osf__fx_mulu(fk, (uint32_t)j, OSF_FXQ_FK + OSF_FXQ_J - OSF_Q_FORCE);
     out->flags = flags_of(t, r_m, z);
 }
 
@@ -213,16 +198,24 @@ static osf_status check_call(const osf_table *t, const osf_input *in)
 }
 
 /*
- * Mean of count F values (each in [0, 5.92e9 x 2^30) < 2^63), rounded to nearest.
- * Scaling and overflow: the sum is kept as hi = sum(F >> 10) (<= 1024 x 2^53 < 2^64) and
- * lo = sum(F & 1023) (< 2^20); mean = floor((hi 2^10 + lo + n/2) / n) computed as
- * (hi / n) 2^10 + ((hi % n) 2^10 + lo + n/2) / n, every term far below 2^64.
+ * Mean of count F values (each in [0, 5.92e9 x 2^30) < 2^63), rounded to nearest, with
+ * 32-bit divisions only (count <= OSF_MAX_PROFILES <= 1024 < 2^16). Scaling and
+ * overflow: the sum is kept as hi = sum(F >> 10) (<= 1024 x 2^53 = 2^63) and lo =
+ * sum(F & 1023) (< 2^20); hi / n by four 16-bit long-division digits (each partial
+ * dividend < n 2^16 <= 2^26); mean = (hi / n) 2^10 + ((hi % n) 2^10 + lo + n/2) / n.
  */
-static int64_t mean_of(uint64_t hi, uint64_t lo, uint32_t n)
+static int64_t mean_of(uint64_t hi, uint32_t lo, uint32_t n)
 {
-    uint64_t q = hi / n;
-    uint64_t rest = ((hi % n) << 10) + lo + n / 2u;
-    return (int64_t)((q << 10) + rest / n);
+    uint64_t q = 0u;
+    uint32_t rem = 0u;
+    uint32_t i;
+    for (i = 0u; i < 4u; i++) {
+        uint32_t cur = (rem << 16) | (uint32_t)((hi >> (48u - 16u * i)) & 0xFFFFu);
+        uint32_t d = cur / n;
+        rem = cur - d * n;
+        q = (q << 16) | d;
+    }
+    return (int64_t)((q << 10) + ((rem << 10) + lo + n / 2u) / n);
 }
 
 osf_status osf_predict(const osf_table *table, const osf_input *input, osf_result *result)
@@ -230,7 +223,7 @@ osf_status osf_predict(const osf_table *table, const osf_input *input, osf_resul
     osf_status st;
     call_terms c;
     uint64_t sum_hi = 0u;
-    uint64_t sum_lo = 0u;
+    uint32_t sum_lo = 0u;
     uint32_t i;
 
     if (result == NULL) {
@@ -246,12 +239,12 @@ osf_status osf_predict(const osf_table *table, const osf_input *input, osf_resul
     for (i = 0u; i < table->count; i++) {
         const osf_profile *p = &table->profile[i];
         osf_profile_result *r = &result->profile[i];
-        /* Eq. 2 and Eq. 10 in Q56: A = k_zr1 rho1 (<= 16), B = k_zg1 u1 (<= 18) */
-        int32_t r_m = (int32_t)osf__fx_mul(p->k_rm1, c.rho1, OSF_FXQ_K_RM1 + OSF_FXQ_UNIT -
+        /* Eq. 2 (Q57 -> Q26) and Eq. 10 in Q56: A = k_zr1 rho1 (<= 16), B = k_zg1 u1 (<= 18) */
+        int32_t r_m = (int32_t)osf__fx_mul(p->k_rm1, c.rho1, OSF_FXQ_K_RM1 + OSF_FXQ_RHO1 -
                                                                  OSF_Q_RATIO);
         int64_t a = (int64_t)p->k_zr1 * (int64_t)c.rho1;
         int64_t b = (int64_t)p->k_zg1 * (int64_t)c.u1;
-        int32_t z = (int32_t)osf__fx_rshr(a - b, OSF_FXQ_Z56 - OSF_Q_RATIO);
+        int32_t z = (int32_t)osf__fx_rnd(a - b, OSF_FXQ_Z56 - OSF_Q_RATIO);
         uint64_t f;
         eval(table, p, &c, r_m, z, r);
         if (i == 0u || r->f_max > result->envelope.max) {
@@ -263,7 +256,7 @@ osf_status osf_predict(const osf_table *table, const osf_input *input, osf_resul
         }
         f = (uint64_t)r->f_max;
         sum_hi += f >> 10;
-        sum_lo += f & 1023u;
+        sum_lo += (uint32_t)(f & 1023u);
         result->envelope.flags |= r->flags;
     }
     result->count = table->count;
@@ -303,12 +296,12 @@ osf_status osf_profile_at(const osf_table *table, uint32_t index, const osf_inpu
     p = &table->profile[index];
     c = terms(table, input);
     a = (int64_t)p->k_zc * (int64_t)r_m;
-    b = osf__fx_rshr((int64_t)p->k_zg1 * (int64_t)c.u1, OSF_FXQ_Z56 - OSF_FXQ_Z50);
+    b = osf__fx_rnd((int64_t)p->k_zg1 * (int64_t)c.u1, OSF_FXQ_Z56 - OSF_FXQ_Z50);
     z50 = a - b;
     if (!(z50 >= OSF_FX_Z_HARD_MIN_Q50 && z50 <= OSF_FX_Z_HARD_MAX_Q50)) {
         return OSF_E_Z_RANGE;
     }
-    eval(table, p, &c, r_m, (int32_t)osf__fx_rshr(z50, OSF_FXQ_Z50 - OSF_Q_RATIO), out);
+    eval(table, p, &c, r_m, (int32_t)osf__fx_rnd(z50, OSF_FXQ_Z50 - OSF_Q_RATIO), out);
     return OSF_OK;
 }
 

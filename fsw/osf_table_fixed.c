@@ -136,6 +136,13 @@ osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *
         *bad = OSF_FIELD_RHO_MAX;
         return OSF_E_FIELD_RANGE;
     }
+    /* rho_shift: rho_max << shift in [2^30, 2^31); rho_max >= 0.01 (Q30 > 2^23) bounds it by 7 */
+    t->rho_shift = 0u;
+    for (i = 0u; i < 8u; i++) {
+        if (((uint32_t)t->rho_max << t->rho_shift) < (UINT32_C(1) << 30)) {
+            t->rho_shift++;
+        }
+    }
     return OSF_OK;
 }
 
@@ -214,11 +221,20 @@ osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
         *bad = OSF_FIELD_HN;
         return OSF_E_FIELD_RANGE;
     }
+    /* R_m and the C_z term of Z at rho_max: bounded (range table) */
     k_rm1 = osf__fxw_mul(osf__fxw_mul(s_1p5, wide(hdr_f64, HINV_MASS)), wide(hdr_f64, HRHO_MAX));
     k_zr1 = osf__fxw_mul(k_zc, k_rm1);
-    if (!narrow(k_rm1, OSF_FXQ_K_RM1, &p->k_rm1) || p->k_rm1 > OSF_FX_R_M_MAX ||
-        !narrow(k_zr1, OSF_FXQ_K_ZR1, &p->k_zr1) || p->k_zr1 > OSF_FX_K_ZR1_MAX) {
+    if (osf__fxw_cmp(k_rm1, osf__fxw_from_q(OSF_FX_R_M_MAX, OSF_Q_RATIO)) > 0 ||
+        osf__fxw_cmp(k_zr1, osf__fxw_from_q(OSF_FX_K_ZR1_MAX, OSF_Q_RATIO)) > 0) {
         return OSF_E_ENVELOPE_Z; /* *bad stays OSF_FIELD_NONE */
+    }
+    /* stored at rho_ref = 2^(1 - rho_shift) instead: x rho_ref / rho_max, at most 2 */
+    {
+        osf_fxw to_ref = osf__fxw_div(osf__fxw_from_q(2, t->rho_shift), wide(hdr_f64, HRHO_MAX));
+        if (!narrow(osf__fxw_mul(k_rm1, to_ref), OSF_FXQ_K_RM1, &p->k_rm1) ||
+            !narrow(osf__fxw_mul(k_zr1, to_ref), OSF_FXQ_K_ZR1, &p->k_zr1)) {
+            return OSF_E_ENVELOPE_Z; /* unreachable: 20 and 32 fit Q26 and Q25 */
+        }
     }
 
     /* k_zg1 = H n_fill g D_ref / v_i_min^2 */
@@ -252,7 +268,8 @@ osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
 /*
  * rm_lo / rm_hi = the header's factors (left in rm_lo / rm_hi) x the lowest / highest
  * tested R_m. Scaling and overflow: Q40 x Q40 in a wide value, rounded back to Q40; the
- * product is at most 1 x 10 and 100 x 10 (headroom 8.4e3).
+ * product is at most 1 x 10 and 100 x 10 (headroom 8.4e3). rm_cutoff, rm_lo, z_fit_min/max
+ * are within [-2, 10]: their Q26 copies fit.
  */
 void osf__load_rm_range(const uint8_t *f64, osf_table *t)
 {
@@ -274,6 +291,13 @@ void osf__load_rm_range(const uint8_t *f64, osf_table *t)
                                      osf__fxw_from_q(rm_max, OSF_Q_PARAM)),
                         OSF_Q_PARAM, &v);
     t->rm_hi = v;
+    /* the same thresholds in Q26 for the per-call flags (round to nearest from Q40) */
+    t->fl_rm_cutoff = (osf_ratio)osf__fx_rnd(t->rm_cutoff, OSF_Q_PARAM - OSF_Q_RATIO);
+    t->fl_rm_lo = (osf_ratio)osf__fx_rnd(t->rm_lo, OSF_Q_PARAM - OSF_Q_RATIO);
+    v = osf__fx_rnd(t->rm_hi, OSF_Q_PARAM - OSF_Q_RATIO); /* <= 1000 x 2^26: int64 */
+    t->fl_rm_hi = (v > INT32_MAX) ? INT32_MAX : (osf_ratio)v;
+    t->fl_z_min = (osf_ratio)osf__fx_rnd(t->z_fit_min, OSF_Q_PARAM - OSF_Q_RATIO);
+    t->fl_z_max = (osf_ratio)osf__fx_rnd(t->z_fit_max, OSF_Q_PARAM - OSF_Q_RATIO);
 }
 
 #else

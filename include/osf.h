@@ -167,8 +167,8 @@ typedef struct {
     osf_param c_k_test;        /**< measured C_k of the drop test */
     osf_param cos_gamma_test;  /**< <cos gamma> of the drop test */
     /* kernel constants, derived at load (private) */
-    osf_ratio k_rm1;           /**< R_m at rho = rho_max: rho_max S^1.5 / m, Q26 */
-    osf_ratio k_zr1;           /**< C_z term of Z at rho_max: H n_fill C_z k_rm1, Q26 */
+    osf_ratio k_rm1;           /**< R_m at rho = rho_ref (table): rho_ref S^1.5 / m, Q26 */
+    int32_t k_zr1;             /**< C_z term of Z at rho_ref: H n_fill C_z k_rm1, Q25 */
     int32_t k_zc;              /**< Z per unit R_m: H n_fill C_z, Q24 */
     osf_ratio k_zg1;           /**< gravity term of Z at v_i_min, gamma 0:
                                     H n_fill g D_ref / v_i_min^2, Q26 */
@@ -194,6 +194,13 @@ typedef struct {
     osf_density rho_min;
     osf_density rho_max;
     osf_angle gamma_max;
+    uint32_t rho_shift;         /**< private: rho_ref = 2^(1 - rho_shift) kg/m^3, the power of
+                                     two with rho_max < rho_ref <= 2 rho_max */
+    osf_ratio fl_rm_cutoff;     /**< private: flag thresholds in Q26 (rm_hi saturated at */
+    osf_ratio fl_rm_lo;         /**< INT32_MAX above 32, where every R_m, <= 10, stays below) */
+    osf_ratio fl_rm_hi;
+    osf_ratio fl_z_min;
+    osf_ratio fl_z_max;
     osf_profile profile[OSF_MAX_PROFILES];
 } osf_table;
 #else

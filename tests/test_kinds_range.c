@@ -72,7 +72,7 @@ int main(void)
     CHECK_Q(OSF_FX_ONE_Q30, 1.0, 30);
     CHECK_Q(OSF_FX_ONE_Q28, 1.0, 28);
     CHECK_Q(OSF_FX_K_ZC_MAX, 64.0, OSF_Q_K_ZC);
-    CHECK_Q(OSF_FX_K_ZR1_MAX, 16.0, OSF_FXQ_K_ZR1);
+    CHECK_Q(OSF_FX_K_ZR1_MAX, 16.0, OSF_Q_RATIO); /* the bound at rho_max */
     /* the same polynomials */
     CHECK_Q(OSF_FX_J1, OSF_J1, 28);
     CHECK_Q(OSF_FX_J2, OSF_J2, 28);
@@ -100,9 +100,27 @@ int main(void)
     OSF_CHECK(osf__fx_cos_q30(OSF_FX_HALF_PI_Q30) == 0 && osf__fx_cos_q30(INT32_MAX) == 0,
               "cos(pi/2) = 0, beyond clamps");
     /* narrowing helpers: rounding half away from zero, exact 96-bit product */
-    OSF_CHECK(osf__fx_rshr(3, 1) == 2 && osf__fx_rshr(-3, 1) == -2 && osf__fx_rshr(1, 1) == 1 &&
-                  osf__fx_rshr(-1, 1) == -1 && osf__fx_rshr(5, 2) == 1 && osf__fx_rshr(-6, 2) == -2,
-              "osf__fx_rshr rounds half away from zero");
+    OSF_CHECK(osf__fx_rnd(3, 1) == 2 && osf__fx_rnd(-3, 1) == -1 && osf__fx_rnd(1, 1) == 1 &&
+                  osf__fx_rnd(-1, 1) == 0 && osf__fx_rnd(5, 2) == 1 && osf__fx_rnd(-6, 2) == -1 &&
+                  osf__fx_rnd(-7, 2) == -2 && osf__fx_rnd(-(INT64_C(1) << 61), 61) == -1,
+              "osf__fx_rnd rounds to nearest, ties toward +inf, negatives included");
+    {
+        uint32_t a, b;
+        int bad = 0;
+        for (b = 1u; b < 0x7FFFFFFFu && !bad; b = b * 3u + 7u) {
+            for (a = b; a > 0u; a = a / 2u) {
+                long double want = floorl(ldexpl((long double)a, 30) / (long double)b + 0.5L);
+                if ((long double)osf__fx_div_q30(a, b) != want) {
+                    bad = 1;
+                    OSF_CHECK(0, "osf__fx_div_q30(%u, %u) = %d, want %.0Lf", a, b,
+                              osf__fx_div_q30(a, b), want);
+                    break;
+                }
+            }
+        }
+        OSF_CHECK(osf__fx_div_q30(20971520u, 1677721600u) == 13421773 && !bad,
+                  "osf__fx_div_q30: 5/400 in Q30 and the grid");
+    }
     OSF_CHECK(osf__fx_mul64(-(INT64_C(1) << 40), 3, 1) == -3 * (INT64_C(1) << 39) &&
                   osf__fx_mul64(7, -1, 1) == -4 && osf__fx_mul64(5, 1, 1) == 3 &&
                   osf__fx_mul64(INT64_C(1) << 61, INT32_MIN, 63) == -(INT64_C(1) << 29) &&
