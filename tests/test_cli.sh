@@ -118,5 +118,17 @@ check "US units: f_max lbf = N / 4.4482216" "paste -d, '$tmp/si.csv' '$tmp/us.cs
 pr --table "$T" --v-i 83 --rho 0.909 --gamma 0.1 --r-m 0.05 > "$tmp/rm.csv"
 check "--r-m evaluates every profile at that R_m" "awk -F, '/^[0-9]/{ d = \$4 - 0.05; if (d > 1e-7 || d < -1e-7) exit 1; n++ } END{exit n!=15}' '$tmp/rm.csv'"
 
+# --- the numeric kind: exactly one of the three macros, else a compile error
+printf '#include "osf.h"\nint main(void) { return 0; }\n' > "$tmp/kind.c"
+for defs in "" "-DOSF_NUMERIC_DOUBLE -DOSF_NUMERIC_FLOAT" "-DOSF_NUMERIC_FLOAT -DOSF_NUMERIC_FIXED" \
+            "-DOSF_NUMERIC_DOUBLE -DOSF_NUMERIC_FLOAT -DOSF_NUMERIC_FIXED"; do
+    ${CC:-cc} -std=c99 -Iinclude $defs -c "$tmp/kind.c" -o "$tmp/kind.o" 2> "$tmp/err"; rc=$?
+    check "kind macros '$defs' is a compile error" "[ $rc -ne 0 ] && grep -q 'define exactly one of OSF_NUMERIC_DOUBLE' '$tmp/err'"
+done
+for k in DOUBLE FLOAT FIXED; do
+    ${CC:-cc} -std=c99 -Iinclude -DOSF_NUMERIC_$k -c "$tmp/kind.c" -o "$tmp/kind.o" 2> "$tmp/err"; rc=$?
+    check "kind OSF_NUMERIC_$k alone compiles" "[ $rc -eq 0 ]"
+done
+
 echo "test_cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
