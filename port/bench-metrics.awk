@@ -10,10 +10,12 @@ $1 == "stack_load" { print k ".stack_bytes_load_measured " $2 }
 $1 == "stack_predict" { print k ".stack_bytes_predict_measured " $2 }
 $1 == "hook" && $2 ~ /^[0-9]+$/ { hook[$2] = $3; havehook = 1 }
 $1 == "call" { cnt[$2] = $3; havecnt = 1 }
-function consistent(first, name,    i, off, lo, hi) {    # hook - trace over calls first, first+2, ...
-    lo = hi = hook[first] - cnt[first]
-    for (i = first; i < ncalls; i += 2) { off = hook[i] - cnt[i]; if (off < lo) lo = off; if (off > hi) hi = off }
-    print k "." name " " (lo == hi ? lo : "inconsistent(" lo ".." hi ")")
+# hook x tick - trace over predict calls first, first+2, ... (-v tick: instructions per
+# counter tick under -icount shift=0: 1 for mcycle, 40 for the MPS2 SysTick at 25 MHz)
+function crosscheck(first, name,    i, off, lo, hi) {
+    lo = hi = hook[first] * tick - cnt[first]
+    for (i = first; i < ncalls; i += 2) { off = hook[i] * tick - cnt[i]; if (off < lo) lo = off; if (off > hi) hi = off }
+    print k "." name "_min " lo; print k "." name "_max " hi; print k "." name "_spread " hi - lo
 }
 END {
     if (!havecnt) exit 0
@@ -32,5 +34,5 @@ END {
     print k ".insns_per_profile " (slope == int(slope) ? slope : int(slope) + 1)
     print k ".insns_table_load_" p16 " " cnt[0]
     print k ".insns_table_load_" p8 " " cnt[1]
-    if (havehook && icount) { consistent(2, "hook_minus_trace_" p16); consistent(3, "hook_minus_trace_" p8) }
+    if (havehook && tick > 0) { crosscheck(2, "hook_minus_trace_" p16); crosscheck(3, "hook_minus_trace_" p8) }
 }

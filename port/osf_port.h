@@ -2,12 +2,15 @@
  * osf_port.h - what differs per target for the test harness and the bench (not for fsw/,
  * which needs nothing from a port).
  *
- *   osf_port_counter_init / osf_port_counter: a free-running 32-bit counter to time code
- *   on hardware. Cortex-M3/M4: DWT CYCCNT (core cycles). RISC-V: mcycle (machine mode).
- *   PowerPC: the time base (mftb). Host: nanoseconds of CLOCK_MONOTONIC.
- *   osf_port_counter_unit names what it counts. Under QEMU the DWT is not modelled (reads
- *   0) and mcycle follows -icount, so the budgets use exact instruction traces instead
- *   (port/port.mk); on a board this hook gives cycles, wait states and all.
+ *   osf_port_counter_init / osf_port_counter / osf_port_elapsed: a free-running counter to
+ *   time code on hardware, and the count between two of its readings (wrap handled).
+ *   Cortex-M3/M4: DWT CYCCNT (core cycles), or SysTick on the processor clock (24 bits)
+ *   where no DWT counts, as under QEMU. RISC-V: mcycle (machine mode). PowerPC: the time
+ *   base (mftb). Host: nanoseconds of CLOCK_MONOTONIC. osf_port_counter_unit() names what
+ *   it counts. Under QEMU with -icount shift=0, mcycle counts instructions and SysTick one
+ *   tick per 40 (25 MHz at 1 ns per instruction): the bench uses that to cross-check the
+ *   exact trace counts (port/port.mk). On a board this hook gives cycles, wait states and
+ *   all.
  *
  *   OSF_PORT_SP(): the current stack pointer, for the stack high-water cross-check.
  */
@@ -18,7 +21,8 @@
 
 void osf_port_counter_init(void);
 uint32_t osf_port_counter(void);
-extern const char osf_port_counter_unit[];
+uint32_t osf_port_elapsed(uint32_t t0, uint32_t t1);
+const char *osf_port_counter_unit(void);
 
 #if defined(__arm__)
 #define OSF_PORT_SP(sp) __asm__ volatile("mov %0, sp" : "=r"(sp))

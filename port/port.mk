@@ -53,8 +53,11 @@ PT_RUN_ppc-be     := qemu-ppc
 PT_TRACE_cortex-m4f := 1
 PT_TRACE_cortex-m3  := 1
 PT_TRACE_rv32imac   := 1
-# RV32: mcycle counts instructions under -icount shift=0, so the port hook cross-checks
-PT_ICOUNT_rv32imac := 1
+# under -icount shift=0 the port hook counts instructions: mcycle one per instruction,
+# the MPS2 SysTick (25 MHz, 1 ns per instruction) one per 40; it cross-checks the trace
+PT_TICK_rv32imac   := 1
+PT_TICK_cortex-m4f := 40
+PT_TICK_cortex-m3  := 40
 
 PORT_TIMEOUT := 300
 PORT_OPT     := -O2
@@ -94,6 +97,10 @@ $(foreach k,$(PORT_KINDS),$(eval $(call PORT_HOST_RULES,$(k))))
 ifneq ($(TARGET),host)
 ifeq ($(filter $(TARGET),$(PORT_TARGETS)),)
 $(error TARGET must be host or one of: $(PORT_TARGETS))
+endif
+# without NUMERIC= on the command line, a target builds its kind of the matrix
+ifeq ($(origin NUMERIC),file)
+NUMERIC := $(word 2,$(subst :, ,$(filter $(TARGET):%,$(PORT_MATRIX))))
 endif
 
 TB      := build/$(TARGET)-$(NUMERIC)
@@ -169,7 +176,7 @@ $(TB)/static.txt: $(PORT_FSW_OBJ) port/static-figures.sh port/stack.awk
 
 # the bench under the emulator: hook and measured stack (plain run), exact counts (trace)
 $(TB)/bench.out: $(TB)/bench.elf
-	@sh port/run-bench.sh $@ "$(if $(PT_ICOUNT_$(TARGET)),-icount shift=0$(comma)align=off$(comma)sleep=off)" $(PRUN) $<
+	@sh port/run-bench.sh $@ "$(if $(PT_TICK_$(TARGET)),-icount shift=0$(comma)align=off$(comma)sleep=off)" $(PRUN) $<
 
 comma := ,
 $(TB)/bench.ranges: $(TB)/bench.elf
@@ -198,7 +205,7 @@ port-profile: $(TB)/bench.elf $(TB)/bench.ranges
 PORT_BENCH_IN := $(TB)/static.txt $(if $(PALONE),$(TB)/alone.txt) $(TB)/bench.out \
                  $(if $(PT_TRACE_$(TARGET)),$(TB)/bench.counts)
 $(TB)/bench.txt: $(PORT_BENCH_IN) port/bench-metrics.awk
-	awk -v k=$(PKEY) -v icount=$(PT_ICOUNT_$(TARGET)) -f port/bench-metrics.awk $(PORT_BENCH_IN) > $@.$$$$.tmp && mv $@.$$$$.tmp $@
+	awk -v k=$(PKEY) -v tick=$(PT_TICK_$(TARGET)) -f port/bench-metrics.awk $(PORT_BENCH_IN) > $@.$$$$.tmp && mv $@.$$$$.tmp $@
 
 PORT_LOGS := $(PORT_SUITES:.elf=.log)
 port-all: $(PORT_SUITES) $(TB)/bench.elf $(TB)/libosf.a $(if $(PALONE),$(TB)/alone.txt)
@@ -212,9 +219,13 @@ port-check: $(PORT_LOGS) $(TB)/bench.txt $(if $(PALONE),$(TB)/alone.txt)
 endif
 
 # ---- top level: every pair of the matrix ----------------------------------------------
+# the bundled tables, made once by the host double build for every target
+port-suite-tables:
+	+@$(MAKE) --no-print-directory TARGET=host NUMERIC=double $(PORT_SUITE_TABLES)
+.PHONY: port-suite-tables
+
 define PORT_PAIR_RULES
-port-test-$(1)-$(2): $(PORT_DATA)/target_tables.c
-	+@$$(MAKE) --no-print-directory TARGET=host NUMERIC=double $(PORT_SUITE_TABLES)
+port-test-$(1)-$(2): $(PORT_DATA)/target_tables.c port-suite-tables
 	+@$$(MAKE) --no-print-directory TARGET=$(1) NUMERIC=$(2) port-check
 port-bench-$(1)-$(2): $(PORT_DATA)/target_tables.c
 	+@$$(MAKE) --no-print-directory -s TARGET=$(1) NUMERIC=$(2) build/$(1)-$(2)/bench.txt >/dev/null

@@ -6,7 +6,15 @@
 
 #include "osf_port.h"
 
-const char osf_port_counter_unit[] = "ns (CLOCK_MONOTONIC)";
+const char *osf_port_counter_unit(void)
+{
+    return "ns (CLOCK_MONOTONIC)";
+}
+
+uint32_t osf_port_elapsed(uint32_t t0, uint32_t t1)
+{
+    return t1 - t0;
+}
 
 void osf_port_counter_init(void)
 {

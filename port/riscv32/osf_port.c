@@ -4,7 +4,15 @@
  */
 #include "osf_port.h"
 
-const char osf_port_counter_unit[] = "cycles (mcycle)";
+const char *osf_port_counter_unit(void)
+{
+    return "cycles (mcycle)";
+}
+
+uint32_t osf_port_elapsed(uint32_t t0, uint32_t t1)
+{
+    return t1 - t0;
+}
 
 void osf_port_counter_init(void)
 {

@@ -68,22 +68,22 @@ static void pass_hook(void)
     t0 = osf_port_counter();
     (void)osf_table_load(osft_t16, osft_t16_len, &tab16, NULL);
     t1 = osf_port_counter();
-    printf("hook 0 %lu\n", (unsigned long)(t1 - t0));
+    printf("hook 0 %lu\n", (unsigned long)osf_port_elapsed(t0, t1));
     t0 = osf_port_counter();
     (void)osf_table_load(osft_t8, osft_t8_len, &tab8, NULL);
     t1 = osf_port_counter();
-    printf("hook 1 %lu\n", (unsigned long)(t1 - t0));
+    printf("hook 1 %lu\n", (unsigned long)osf_port_elapsed(t0, t1));
     for (i = 0; i < OSFT_INPUTS; i++) {
         t0 = osf_port_counter();
         (void)osf_predict(&tab16, &inputs[i], &res);
         t1 = osf_port_counter();
-        printf("hook %d %lu\n", 2 + 2 * i, (unsigned long)(t1 - t0));
+        printf("hook %d %lu\n", 2 + 2 * i, (unsigned long)osf_port_elapsed(t0, t1));
         t0 = osf_port_counter();
         (void)osf_predict(&tab8, &inputs[i], &res);
         t1 = osf_port_counter();
-        printf("hook %d %lu\n", 3 + 2 * i, (unsigned long)(t1 - t0));
+        printf("hook %d %lu\n", 3 + 2 * i, (unsigned long)osf_port_elapsed(t0, t1));
     }
-    printf("hook_unit %s\n", osf_port_counter_unit);
+    printf("hook_unit %s\n", osf_port_counter_unit());
 }
 
 /* Bytes below the caller's stack pointer that one call wrote (noinline: own frame). */
