@@ -444,6 +444,48 @@ static void test_bad_inputs(void)
         OSF_CHECK(osf_profile_at(&tab, 0, &in, 5, &pr) == OSF_E_Z_RANGE, "r_m 5: Z too large");
     }
 }
+#else
+/* Fixed kind: integers are always finite; 0, negative, the smallest step, huge and the
+   most negative value of each input give the specific range status, outputs zeroed. */
+static void test_bad_inputs(void)
+{
+    const int32_t bad[5] = {0, -1, 1, INT32_MAX, INT32_MIN};
+    const char *what[5] = {"0", "negative", "smallest step", "huge", "most negative"};
+    int i, which;
+    osf_input good;
+    good.v_i_mps = osfh_speed(80.0);
+    good.rho_kgpm3 = osfh_density(0.9);
+    good.gamma_from_vertical_rad = osfh_angle(0.1);
+    for (which = 0; which < 3; which++) {
+        for (i = 0; i < 5; i++) {
+            osf_input in = good;
+            osf_status st, want;
+            if (which == 0) in.v_i_mps = bad[i];
+            if (which == 1) in.rho_kgpm3 = bad[i];
+            if (which == 2) in.gamma_from_vertical_rad = bad[i];
+            (void)osf_predict(&tab, &good, &res);
+            st = osf_predict(&tab, &in, &res);
+            if (which == 2 && (i == 0 || i == 2)) {
+                OSF_CHECK(st == OSF_OK, "gamma %s is a legal angle from the vertical", what[i]);
+                continue;
+            }
+            want = which == 0 ? OSF_E_V_I_RANGE : which == 1 ? OSF_E_RHO_RANGE : OSF_E_GAMMA_RANGE;
+            OSF_CHECK(st == want, "input %d %s: got %s want %s", which, what[i],
+                      osf_status_name(st), osf_status_name(want));
+            OSF_CHECK(result_zeroed(), "input %d %s: outputs zeroed and marked invalid", which,
+                      what[i]);
+        }
+    }
+    {
+        osf_profile_result pr;
+        OSF_CHECK(osf_profile_at(&tab, 0, &good, 0, &pr) == OSF_E_R_M_RANGE, "r_m 0");
+        OSF_CHECK(pr.flags == OSF_FLAG_INVALID && pr.f_max == 0, "r_m 0 zeroed");
+        OSF_CHECK(osf_profile_at(&tab, 0, &good, -1, &pr) == OSF_E_R_M_RANGE, "r_m negative");
+        OSF_CHECK(osf_profile_at(&tab, 0, &good, INT32_MAX, &pr) == OSF_E_R_M_RANGE, "r_m huge");
+        OSF_CHECK(osf_profile_at(&tab, 0, &good, osfh_ratio(5.0), &pr) == OSF_E_Z_RANGE,
+                  "r_m 5: Z too large");
+    }
+}
 #endif
 
 /* Predictions against the long-double reference, every profile, a grid of inputs. */
@@ -670,9 +712,7 @@ int main(void)
     test_header_checks(osf_mains_image, osf_mains_image_len);
     test_profile_checks(osf_mains_image, osf_mains_image_len);
     test_null_args(osf_mains_image, osf_mains_image_len);
-#if defined(OSF_NUMERIC_DOUBLE) || defined(OSF_NUMERIC_FLOAT)
     test_bad_inputs();
-#endif
     test_against_reference("mains", osf_mains_image, osf_mains_image_len);
     test_against_reference("drogues", osf_drogues_image, osf_drogues_image_len);
     test_eq5b6b();
