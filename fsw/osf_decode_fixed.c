@@ -38,7 +38,7 @@ static osf_fxw normalise(uint64_t m, int32_t e, uint32_t neg)
     return r;
 }
 
-osf_fxw osf__fxw_from_f64(uint64_t bits)
+static osf_fxw fxw_from_f64(uint64_t bits)
 {
     uint32_t neg = (uint32_t)(bits >> 63);
     int32_t exp = (int32_t)((bits >> 52) & F64_EXP_MASK);
@@ -50,7 +50,7 @@ osf_fxw osf__fxw_from_f64(uint64_t bits)
     return normalise(frac | (UINT64_C(1) << 52), exp - 1075, neg);
 }
 
-osf_fxw osf__fxw_from_q(int64_t v, uint32_t q)
+static osf_fxw fxw_from_q(int64_t v, uint32_t q)
 {
     uint64_t mag = (v < 0) ? (0u - (uint64_t)v) : (uint64_t)v;
     return normalise(mag, -(int32_t)q, v < 0 ? 1u : 0u);
@@ -61,7 +61,7 @@ osf_fxw osf__fxw_from_q(int64_t v, uint32_t q)
  * [2^126, 2^128); its top 64 bits (rounded half up on bit 63 of the low word) are the new
  * mantissa. Exponents add; they stay far inside int32 (binary64 exponents, few steps).
  */
-osf_fxw osf__fxw_mul(osf_fxw a, osf_fxw b)
+static osf_fxw fxw_mul(osf_fxw a, osf_fxw b)
 {
     uint64_t a_hi = a.m >> 32;
     uint64_t a_lo = a.m & 0xFFFFFFFFu;
@@ -104,7 +104,7 @@ osf_fxw osf__fxw_mul(osf_fxw a, osf_fxw b)
  * dividend pre-doubled when a.m < b.m so that the quotient lies in [2^63, 2^64); the
  * partial remainder is kept as a 65-bit (carry, r) pair. Rounded half up.
  */
-osf_fxw osf__fxw_div(osf_fxw a, osf_fxw b)
+static osf_fxw fxw_div(osf_fxw a, osf_fxw b)
 {
     uint64_t r = a.m;
     uint64_t d = b.m;
@@ -149,7 +149,7 @@ osf_fxw osf__fxw_div(osf_fxw a, osf_fxw b)
  * values below 2^63 cannot wrap; the smaller operand is shifted right by the exponent
  * difference (bits beyond 2^-63 of the larger are dropped); renormalised after.
  */
-osf_fxw osf__fxw_sub(osf_fxw a, osf_fxw b)
+static osf_fxw fxw_sub(osf_fxw a, osf_fxw b)
 {
     osf_fxw big = a;
     osf_fxw small = b;
@@ -184,7 +184,7 @@ osf_fxw osf__fxw_sub(osf_fxw a, osf_fxw b)
     return normalise(m, big.e + 1, neg);
 }
 
-int32_t osf__fxw_cmp(osf_fxw a, osf_fxw b)
+static int32_t fxw_cmp(osf_fxw a, osf_fxw b)
 {
     int32_t mag;
     int32_t sa = (a.m == 0u) ? 0 : (a.neg != 0u ? -1 : 1);
@@ -205,22 +205,12 @@ int32_t osf__fxw_cmp(osf_fxw a, osf_fxw b)
     return sa * mag;
 }
 
-bool osf__fxw_close(osf_fxw a, osf_fxw b, uint32_t rtol_log2)
-{
-    osf_fxw d = osf__fxw_sub(a, b);
-    osf_fxw lim = b;
-    d.neg = 0u;
-    lim.neg = 0u;
-    lim.e -= (int32_t)rtol_log2;
-    return osf__fxw_cmp(d, lim) <= 0;
-}
-
 /*
  * Scaling and overflow: value x 2^q = m 2^(e + q). With m >= 2^63 any shift >= 0 gives a
  * magnitude >= 2^63, which int64 cannot hold (refused). Otherwise m is shifted right by
  * n = -(e + q) with round to nearest, ties to even; n >= 65 leaves less than 1/2 (0).
  */
-bool osf__fxw_to_q(osf_fxw a, uint32_t q, int64_t *out)
+static bool fxw_to_q(osf_fxw a, uint32_t q, int64_t *out)
 {
     int64_t sh;
     uint64_t keep, rem, half;
@@ -257,12 +247,64 @@ bool osf__fxw_to_q(osf_fxw a, uint32_t q, int64_t *out)
     return true;
 }
 
+/* ---- exported, by pointer (small frames and call sites in the table loader) ---- */
+
+void osf__fxw_bits(osf_fxw *r, uint64_t bits)
+{
+    *r = fxw_from_f64(bits);
+}
+
+void osf__fxw_q(osf_fxw *r, int64_t v, uint32_t q)
+{
+    *r = fxw_from_q(v, q);
+}
+
+void osf__fxw_mul(osf_fxw *r, const osf_fxw *a, const osf_fxw *b)
+{
+    *r = fxw_mul(*a, *b);
+}
+
+void osf__fxw_div(osf_fxw *r, const osf_fxw *a, const osf_fxw *b)
+{
+    *r = fxw_div(*a, *b);
+}
+
+void osf__fxw_sub(osf_fxw *r, const osf_fxw *a, const osf_fxw *b)
+{
+    *r = fxw_sub(*a, *b);
+}
+
+int32_t osf__fxw_cmp(const osf_fxw *a, const osf_fxw *b)
+{
+    return fxw_cmp(*a, *b);
+}
+
+bool osf__fxw_close(const osf_fxw *a, const osf_fxw *b, uint32_t rtol_log2)
+{
+    osf_fxw d;
+    osf_fxw lim = *b;
+    osf__fxw_sub(&d, a, b);
+    d.neg = 0u;
+    lim.neg = 0u;
+    lim.e -= (int32_t)rtol_log2;
+    return osf__fxw_cmp(&d, &lim) <= 0;
+}
+
+bool osf__fxw_to_q(const osf_fxw *a, uint32_t q, int64_t *out)
+{
+    return fxw_to_q(*a, q, out);
+}
+
 osf_fxd osf__fx_decode(uint64_t bits, uint32_t q, int64_t *out)
 {
     if (osf__f64_is_nonfinite(bits)) {
         return OSF_FXD_NOT_FINITE;
     }
-    return osf__fxw_to_q(osf__fxw_from_f64(bits), q, out) ? OSF_FXD_OK : OSF_FXD_TOO_LARGE;
+    {
+        osf_fxw w;
+        osf__fxw_bits(&w, bits);
+        return osf__fxw_to_q(&w, q, out) ? OSF_FXD_OK : OSF_FXD_TOO_LARGE;
+    }
 }
 
 #else

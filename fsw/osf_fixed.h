@@ -116,6 +116,9 @@
 #define OSF_FX_P_Z_HARD_MAX INT64_C(1319413953331)        /* 1.2 */
 #define OSF_FX_P_V_I_MIN INT64_C(5497558138880)           /* 5 m/s */
 #define OSF_FX_P_V_I_MAX INT64_C(439804651110400)         /* 400 m/s */
+#define OSF_FX_P_RHO_MIN INT64_C(10995116278)             /* 0.01 kg/m^3 */
+#define OSF_FX_P_RHO_MAX INT64_C(1759218604442)           /* 1.6 kg/m^3 */
+#define OSF_FX_P_GAMMA_MAX INT64_C(1727108826179)         /* pi/2 */
 #define OSF_FX_P_H_MIN INT64_C(109951162778)              /* 0.1 */
 #define OSF_FX_P_H_MAX INT64_C(5497558138880)             /* 5 */
 #define OSF_FX_P_D_REF_MIN INT64_C(109951162778)          /* 0.1 m */
@@ -133,11 +136,6 @@
 #define OSF_FX_P_S_1P5_MAX INT64_C(4398046511104000000)   /* 4e6 = S_max^2, as double */
 #define OSF_FX_P_HN_MAX INT64_C(549755813888000)          /* 500 = H_max n_fill_max */
 /* inputs and per-call values */
-#define OSF_FX_V_I_MIN 20971520           /* 5 m/s, Q22 */
-#define OSF_FX_V_I_MAX 1677721600         /* 400 m/s, Q22 */
-#define OSF_FX_RHO_MIN 10737418           /* 0.01 kg/m^3, Q30 */
-#define OSF_FX_RHO_MAX 1717986918         /* 1.6 kg/m^3, Q30 */
-#define OSF_FX_GAMMA_MAX 1686629713       /* pi/2, Q30 */
 #define OSF_FX_R_M_MAX 671088640          /* OSF_LIM_R_M_MAX 10, Q26 */
 #define OSF_FX_Z_HARD_MIN (-134217728)    /* -2, Q26 */
 #define OSF_FX_Z_HARD_MAX 80530637        /* 1.2, Q26 */
@@ -236,15 +234,16 @@ typedef enum { OSF_FXD_OK = 0, OSF_FXD_NOT_FINITE, OSF_FXD_TOO_LARGE } osf_fxd;
  * NaN/Inf: OSF_FXD_NOT_FINITE; |result| >= 2^63: OSF_FXD_TOO_LARGE (out unchanged). */
 osf_fxd osf__fx_decode(uint64_t bits, uint32_t q, int64_t *out);
 
-osf_fxw osf__fxw_from_f64(uint64_t bits); /* finite input, exact */
-osf_fxw osf__fxw_from_q(int64_t v, uint32_t q); /* v / 2^q, exact */
-osf_fxw osf__fxw_mul(osf_fxw a, osf_fxw b);
-osf_fxw osf__fxw_div(osf_fxw a, osf_fxw b); /* b != 0 */
-osf_fxw osf__fxw_sub(osf_fxw a, osf_fxw b);
-int32_t osf__fxw_cmp(osf_fxw a, osf_fxw b); /* -1, 0, 1 */
-bool osf__fxw_close(osf_fxw a, osf_fxw b, uint32_t rtol_log2); /* |a-b| <= |b| 2^-k */
+/* The operations, by pointer; r may be one of the operands. */
+void osf__fxw_bits(osf_fxw *r, uint64_t bits);           /* a finite binary64, exact */
+void osf__fxw_q(osf_fxw *r, int64_t v, uint32_t q);      /* v / 2^q, exact */
+void osf__fxw_mul(osf_fxw *r, const osf_fxw *a, const osf_fxw *b);
+void osf__fxw_div(osf_fxw *r, const osf_fxw *a, const osf_fxw *b); /* b != 0 */
+void osf__fxw_sub(osf_fxw *r, const osf_fxw *a, const osf_fxw *b);
+int32_t osf__fxw_cmp(const osf_fxw *a, const osf_fxw *b); /* -1, 0, 1 */
+bool osf__fxw_close(const osf_fxw *a, const osf_fxw *b, uint32_t rtol_log2); /* |a-b| <= |b| 2^-k */
 /* round(a 2^q) (ties to even) into *out if it fits int64; false otherwise. */
-bool osf__fxw_to_q(osf_fxw a, uint32_t q, int64_t *out);
+bool osf__fxw_to_q(const osf_fxw *a, uint32_t q, int64_t *out);
 
 #endif /* OSF_NUMERIC_FIXED */
 #endif /* OSF_FIXED_H */

@@ -11,65 +11,65 @@
 
 #define H_F64_COUNT 13u
 
+/* Limits of a field, Q40 (osf_fixed.h); which lower limits are open is a bit mask. */
 typedef struct {
-    uint32_t q;   /* fractional bits the field is decoded to */
-    int64_t lo;   /* limits in that Q (osf_fixed.h) */
+    int64_t lo;
     int64_t hi;
-    bool lo_open; /* value must be > lo (else >= lo) */
 } fx_range;
-
-#define QP OSF_Q_PARAM
 
 /* Header fields, in osf_field order from OSF_FIELD_G. */
 static const fx_range header_range[H_F64_COUNT] = {
-    {QP, OSF_FX_P_G_MIN, OSF_FX_P_G_MAX, false},
-    {QP, OSF_FX_P_MASS_MIN, OSF_FX_P_MASS_MAX, false},
-    {QP, OSF_FX_P_INV_MASS_MIN, OSF_FX_P_ONE, false},
-    {QP, 0, OSF_FX_P_R_M_MAX, true},                        /* rm_cutoff */
-    {QP, 0, OSF_FX_P_ONE, true},                            /* rm_ext_lo factor */
-    {QP, OSF_FX_P_ONE, OSF_FX_P_RM_EXT_HI_MAX, false},      /* rm_ext_hi factor */
-    {QP, OSF_FX_P_Z_HARD_MIN, 0, false},                    /* z_fit_min */
-    {QP, 0, OSF_FX_P_Z_HARD_MAX, true},                     /* z_fit_max */
-    {OSF_Q_SPEED, OSF_FX_V_I_MIN, OSF_FX_V_I_MAX, false},
-    {OSF_Q_SPEED, OSF_FX_V_I_MIN, OSF_FX_V_I_MAX, false},
-    {OSF_Q_DENSITY, OSF_FX_RHO_MIN, OSF_FX_RHO_MAX, false},
-    {OSF_Q_DENSITY, OSF_FX_RHO_MIN, OSF_FX_RHO_MAX, false},
-    {OSF_Q_ANGLE, 0, OSF_FX_GAMMA_MAX, false},
+    {OSF_FX_P_G_MIN, OSF_FX_P_G_MAX},
+    {OSF_FX_P_MASS_MIN, OSF_FX_P_MASS_MAX},
+    {OSF_FX_P_INV_MASS_MIN, OSF_FX_P_ONE},
+    {0, OSF_FX_P_R_M_MAX},                       /* rm_cutoff (open) */
+    {0, OSF_FX_P_ONE},                           /* rm_ext_lo factor (open) */
+    {OSF_FX_P_ONE, OSF_FX_P_RM_EXT_HI_MAX},      /* rm_ext_hi factor */
+    {OSF_FX_P_Z_HARD_MIN, 0},                    /* z_fit_min */
+    {0, OSF_FX_P_Z_HARD_MAX},                    /* z_fit_max (open) */
+    {OSF_FX_P_V_I_MIN, OSF_FX_P_V_I_MAX},
+    {OSF_FX_P_V_I_MIN, OSF_FX_P_V_I_MAX},
+    {OSF_FX_P_RHO_MIN, OSF_FX_P_RHO_MAX},
+    {OSF_FX_P_RHO_MIN, OSF_FX_P_RHO_MAX},
+    {0, OSF_FX_P_GAMMA_MAX},
 };
+#define HEADER_OPEN ((1u << 3) | (1u << 4) | (1u << 7))
 
 /* Profile fields, in osf_field order from OSF_FIELD_H. */
 static const fx_range profile_range[OSF_IMAGE_PROFILE_F64] = {
-    {QP, OSF_FX_P_H_MIN, OSF_FX_P_H_MAX, false},
-    {QP, OSF_FX_P_D_REF_MIN, OSF_FX_P_D_REF_MAX, false},
-    {QP, OSF_FX_P_S_MIN, OSF_FX_P_S_MAX, false},
-    {QP, OSF_FX_P_N_FILL_MIN, OSF_FX_P_N_FILL_MAX, false},
-    {QP, OSF_FX_P_I_MIN, OSF_FX_P_I_MAX, false},
-    {QP, OSF_FX_P_C_Z_MIN, OSF_FX_P_C_Z_MAX, false},
-    {QP, 0, OSF_FX_P_S_MAX, false},                         /* s_fb */
-    {QP, 0, OSF_FX_P_I_MAX, false},                         /* i_fb */
-    {QP, 0, OSF_FX_P_R_M_MAX, true},                        /* r_m_test */
-    {QP, OSF_FX_P_V_I_MIN, OSF_FX_P_V_I_MAX, false},        /* v_i_test */
-    {QP, 0, OSF_FX_P_C_K_MAX, true},                        /* c_k_test */
-    {QP, 0, OSF_FX_P_ONE, false},                           /* cos_gamma_test */
-    {QP, 0, OSF_FX_P_S_MAX, true},                          /* sqrt_s */
-    {QP, 0, OSF_FX_P_S_1P5_MAX, true},                      /* s_1p5 */
-    {QP, OSF_FX_P_CK_PRE_MIN, OSF_FX_P_C_K_MAX, false},     /* ck_prefactor */
-    {QP, 0, OSF_FX_P_HN_MAX, true},                         /* hn */
+    {OSF_FX_P_H_MIN, OSF_FX_P_H_MAX},
+    {OSF_FX_P_D_REF_MIN, OSF_FX_P_D_REF_MAX},
+    {OSF_FX_P_S_MIN, OSF_FX_P_S_MAX},
+    {OSF_FX_P_N_FILL_MIN, OSF_FX_P_N_FILL_MAX},
+    {OSF_FX_P_I_MIN, OSF_FX_P_I_MAX},
+    {OSF_FX_P_C_Z_MIN, OSF_FX_P_C_Z_MAX},
+    {0, OSF_FX_P_S_MAX},                         /* s_fb */
+    {0, OSF_FX_P_I_MAX},                         /* i_fb */
+    {0, OSF_FX_P_R_M_MAX},                       /* r_m_test (open) */
+    {OSF_FX_P_V_I_MIN, OSF_FX_P_V_I_MAX},        /* v_i_test */
+    {0, OSF_FX_P_C_K_MAX},                       /* c_k_test (open) */
+    {0, OSF_FX_P_ONE},                           /* cos_gamma_test */
+    {0, OSF_FX_P_S_MAX},                         /* sqrt_s (open) */
+    {0, OSF_FX_P_S_1P5_MAX},                     /* s_1p5 (open) */
+    {OSF_FX_P_CK_PRE_MIN, OSF_FX_P_C_K_MAX},     /* ck_prefactor */
+    {0, OSF_FX_P_HN_MAX},                        /* hn (open) */
 };
+#define PROFILE_OPEN ((1u << 8) | (1u << 10) | (1u << 12) | (1u << 13) | (1u << 15))
 
-/* Decode one binary64 field to its Q and range-check it there. */
-static osf_status field(const uint8_t *f64, uint32_t i, const fx_range *r, int64_t *out)
+/* Decode field i of a block to Q40 and range-check it there. */
+static osf_status field(const uint8_t *f64, uint32_t i, const fx_range *r, uint32_t open,
+                        int64_t *out)
 {
     int64_t v = 0;
     bool ok;
-    osf_fxd d = osf__fx_decode(osf__rd_u64(f64 + 8u * i), r->q, &v);
+    osf_fxd d = osf__fx_decode(osf__rd_u64(f64 + 8u * i), OSF_Q_PARAM, &v);
     if (d == OSF_FXD_NOT_FINITE) {
         return OSF_E_FIELD_NOT_FINITE;
     }
     if (d != OSF_FXD_OK) {
         return OSF_E_FIELD_RANGE;
     }
-    ok = r->lo_open ? (v > r->lo) : (v >= r->lo);
+    ok = ((open >> i) & 1u) != 0u ? (v > r->lo) : (v >= r->lo);
     if (!ok || v > r->hi) {
         return OSF_E_FIELD_RANGE;
     }
@@ -77,19 +77,36 @@ static osf_status field(const uint8_t *f64, uint32_t i, const fx_range *r, int64
     return OSF_OK;
 }
 
-/* Wide value of field i of a block of binary64 fields (already checked finite). */
-static osf_fxw wide(const uint8_t *f64, uint32_t i)
+/* An envelope field (already range-checked in Q40) decoded again, straight to its Q. */
+static int32_t field_q(const uint8_t *f64, uint32_t i, uint32_t q)
 {
-    return osf__fxw_from_f64(osf__rd_u64(f64 + 8u * i));
+    int64_t v = 0;
+    (void)osf__fx_decode(osf__rd_u64(f64 + 8u * i), q, &v); /* finite, <= 400 x 2^22 */
+    return (int32_t)v;
 }
 
-static bool close_rel(osf_fxw a, osf_fxw b)
+/* Wide value of field i of a block of binary64 fields (already checked finite). */
+static void wide(osf_fxw *r, const uint8_t *f64, uint32_t i)
+{
+    osf__fxw_bits(r, osf__rd_u64(f64 + 8u * i));
+}
+
+/* A precomputed field agrees with its value from the sources (2^-30 relative). */
+static bool close_rel(const osf_fxw *a, const osf_fxw *b)
 {
     return osf__fxw_close(a, b, OSF_FX_RTOL_LOG2);
 }
 
+/* a > bound / 2^q */
+static bool above(const osf_fxw *a, int64_t bound, uint32_t q)
+{
+    osf_fxw b;
+    osf__fxw_q(&b, bound, q);
+    return osf__fxw_cmp(a, &b) > 0;
+}
+
 /* A wide value rounded to Q q; false if it does not fit int32 (the callers bound it). */
-static bool narrow(osf_fxw a, uint32_t q, int32_t *out)
+static bool narrow(const osf_fxw *a, uint32_t q, int32_t *out)
 {
     int64_t v = 0;
     if (!osf__fxw_to_q(a, q, &v) || v > INT32_MAX || v < INT32_MIN) {
@@ -105,7 +122,7 @@ osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *
     uint32_t i;
 
     for (i = 0u; i < H_F64_COUNT; i++) {
-        osf_status st = field(f64, i, &header_range[i], &v[i]);
+        osf_status st = field(f64, i, &header_range[i], HEADER_OPEN, &v[i]);
         if (st != OSF_OK) {
             *bad = (osf_field)((uint32_t)OSF_FIELD_G + i);
             return st;
@@ -119,14 +136,21 @@ osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *
     t->rm_hi = v[5];
     t->z_fit_min = v[6];
     t->z_fit_max = v[7];
-    t->v_i_min = (osf_speed)v[8]; /* within their int32 limits */
-    t->v_i_max = (osf_speed)v[9];
-    t->rho_min = (osf_density)v[10];
-    t->rho_max = (osf_density)v[11];
-    t->gamma_max = (osf_angle)v[12];
-    if (!close_rel(osf__fxw_mul(wide(f64, 1u), wide(f64, 2u)), osf__fxw_from_q(1, 0u))) {
-        *bad = OSF_FIELD_INV_MASS;
-        return OSF_E_FIELD_DERIVED;
+    t->v_i_min = field_q(f64, 8u, OSF_Q_SPEED);
+    t->v_i_max = field_q(f64, 9u, OSF_Q_SPEED);
+    t->rho_min = field_q(f64, 10u, OSF_Q_DENSITY);
+    t->rho_max = field_q(f64, 11u, OSF_Q_DENSITY);
+    t->gamma_max = field_q(f64, 12u, OSF_Q_ANGLE);
+    {
+        osf_fxw a, b;
+        wide(&a, f64, 1u);
+        wide(&b, f64, 2u);
+        osf__fxw_mul(&a, &a, &b);
+        osf__fxw_q(&b, 1, 0u);
+        if (!close_rel(&a, &b)) {
+            *bad = OSF_FIELD_INV_MASS;
+            return OSF_E_FIELD_DERIVED;
+        }
     }
     if (!(t->v_i_min < t->v_i_max)) {
         *bad = OSF_FIELD_V_I_MAX;
@@ -153,114 +177,151 @@ enum {
     PSQRT_S = 12, PS_1P5 = 13, PCK_PRE = 14, PHN = 15
 };
 
+/* The 12 stored fields, in image order; the 4 derived ones are only checked. */
+static void store(osf_profile *p, uint32_t i, osf_param v)
+{
+    switch (i) {
+    case 0u: p->h = v; break;
+    case 1u: p->d_ref = v; break;
+    case 2u: p->s = v; break;
+    case 3u: p->n_fill = v; break;
+    case 4u: p->i_chute = v; break;
+    case 5u: p->c_z = v; break;
+    case 6u: p->s_fb = v; break;
+    case 7u: p->i_fb = v; break;
+    case 8u: p->r_m_test = v; break;
+    case 9u: p->v_i_test = v; break;
+    case 10u: p->c_k_test = v; break;
+    case 11u: p->cos_gamma_test = v; break;
+    default: break; /* sqrt_s, s_1p5, ck_prefactor, hn */
+    }
+}
+
 /*
  * Derived constants and the envelope, all in wide values (no overflow, 2^-62 relative):
  * consistency of sqrt_s, s_1p5, hn, ck_prefactor with their sources (as the double kind),
- * then the fixed-only bounds of the range table: k_zc = hn C_z <= 64, k_rm1 = rho_max
- * s_1p5 / m <= 10 and k_zr1 = k_zc k_rm1 <= 16; then Z at the two corners of the
- * envelope inside [-2, 1.2] (Z rises with rho and V_i, falls with cos gamma):
- *   z_hi = k_zr1 - k_zg1 cos(gamma_max) (v_i_min / v_i_max)^2,  z_lo = k_zr1 rho_min /
- *   rho_max - k_zg1, which also bounds k_zg1 <= 18.
+ * then the fixed-only bounds of the range table: k_zc = hn C_z <= 64, at rho_max R_m =
+ * s_1p5 rho_max / m <= 10 and its C_z term k_zc R_m <= 16; then Z at the two corners of
+ * the envelope inside [-2, 1.2] (Z rises with rho and V_i, falls with cos gamma):
+ *   z_hi = A(rho_max) - k_zg1 cos(gamma_max) (v_i_min / v_i_max)^2,
+ *   z_lo = A(rho_max) rho_min / rho_max - k_zg1,  k_zg1 = hn g D_ref / v_i_min^2,
+ * which also bounds k_zg1 by 18. R_m and A are stored at rho_ref (x rho_ref / rho_max <= 2).
  */
 osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
                                     const osf_table *t, osf_profile *p, osf_field *bad)
 {
-    int64_t v[OSF_IMAGE_PROFILE_F64];
-    osf_fxw s, sqrt_s, s_1p5, hn, k_zc, k_rm1, k_zr1, k_zg1, ref, cosg, r, z;
+    osf_fxw s, sq, hn, x, y, kzc, krm, kzr, kzg;
     uint32_t i;
 
     for (i = 0u; i < OSF_IMAGE_PROFILE_F64; i++) {
-        osf_status st = field(f64, i, &profile_range[i], &v[i]);
+        int64_t v = 0;
+        osf_status st = field(f64, i, &profile_range[i], PROFILE_OPEN, &v);
         if (st != OSF_OK) {
             *bad = (osf_field)((uint32_t)OSF_FIELD_H + i);
             return st;
         }
+        store(p, i, v);
     }
-    p->h = v[0];
-    p->d_ref = v[1];
-    p->s = v[2];
-    p->n_fill = v[3];
-    p->i_chute = v[4];
-    p->c_z = v[5];
-    p->s_fb = v[6];
-    p->i_fb = v[7];
-    p->r_m_test = v[8];
-    p->v_i_test = v[9];
-    p->c_k_test = v[10];
-    p->cos_gamma_test = v[11];
 
-    s = wide(f64, PS);
-    sqrt_s = wide(f64, PSQRT_S);
-    s_1p5 = wide(f64, PS_1P5);
-    hn = wide(f64, PHN);
-    if (!close_rel(osf__fxw_mul(sqrt_s, sqrt_s), s)) {
+    wide(&s, f64, PS);
+    wide(&sq, f64, PSQRT_S);
+    wide(&hn, f64, PHN);
+    osf__fxw_mul(&x, &sq, &sq);
+    if (!close_rel(&x, &s)) {
         *bad = OSF_FIELD_SQRT_S;
         return OSF_E_FIELD_DERIVED;
     }
-    if (!close_rel(s_1p5, osf__fxw_mul(s, sqrt_s))) {
+    osf__fxw_mul(&x, &s, &sq);
+    wide(&y, f64, PS_1P5);
+    if (!close_rel(&y, &x)) {
         *bad = OSF_FIELD_S_1P5;
         return OSF_E_FIELD_DERIVED;
     }
-    if (!close_rel(hn, osf__fxw_mul(wide(f64, PH), wide(f64, PN_FILL)))) {
+    wide(&x, f64, PH);
+    wide(&y, f64, PN_FILL);
+    osf__fxw_mul(&x, &x, &y);
+    if (!close_rel(&hn, &x)) {
         *bad = OSF_FIELD_HN;
         return OSF_E_FIELD_DERIVED;
     }
     /* (2 sqrt(S) / D_ref - S_fb I_fb / S) C_z / I_chute */
-    ref = osf__fxw_div(sqrt_s, wide(f64, PD_REF));
-    ref.e += 1; /* x 2, exact (a zero mantissa stays zero) */
-    ref = osf__fxw_sub(ref, osf__fxw_div(osf__fxw_mul(wide(f64, PS_FB), wide(f64, PI_FB)), s));
-    ref = osf__fxw_div(osf__fxw_mul(ref, wide(f64, PC_Z)), wide(f64, PI_CHUTE));
-    if (!close_rel(wide(f64, PCK_PRE), ref)) {
+    wide(&y, f64, PD_REF);
+    osf__fxw_div(&x, &sq, &y);
+    x.e += 1; /* x 2, exact (sqrt_s > 0) */
+    wide(&y, f64, PS_FB);
+    wide(&kzc, f64, PI_FB); /* scratch */
+    osf__fxw_mul(&y, &y, &kzc);
+    osf__fxw_div(&y, &y, &s);
+    osf__fxw_sub(&x, &x, &y);
+    wide(&y, f64, PC_Z);
+    osf__fxw_mul(&x, &x, &y);
+    wide(&y, f64, PI_CHUTE);
+    osf__fxw_div(&x, &x, &y);
+    wide(&y, f64, PCK_PRE);
+    if (!close_rel(&y, &x)) {
         *bad = OSF_FIELD_CK_PREFACTOR;
         return OSF_E_FIELD_DERIVED;
     }
 
     /* fixed-only bounds (range table) */
-    k_zc = osf__fxw_mul(hn, wide(f64, PC_Z));
-    if (!narrow(k_zc, OSF_Q_K_ZC, &p->k_zc) || p->k_zc > OSF_FX_K_ZC_MAX) {
+    wide(&y, f64, PC_Z);
+    osf__fxw_mul(&kzc, &hn, &y);
+    if (!narrow(&kzc, OSF_Q_K_ZC, &p->k_zc) || p->k_zc > OSF_FX_K_ZC_MAX) {
         *bad = OSF_FIELD_HN;
         return OSF_E_FIELD_RANGE;
     }
-    /* R_m and the C_z term of Z at rho_max: bounded (range table) */
-    k_rm1 = osf__fxw_mul(osf__fxw_mul(s_1p5, wide(hdr_f64, HINV_MASS)), wide(hdr_f64, HRHO_MAX));
-    k_zr1 = osf__fxw_mul(k_zc, k_rm1);
-    if (osf__fxw_cmp(k_rm1, osf__fxw_from_q(OSF_FX_R_M_MAX, OSF_Q_RATIO)) > 0 ||
-        osf__fxw_cmp(k_zr1, osf__fxw_from_q(OSF_FX_K_ZR1_MAX, OSF_Q_RATIO)) > 0) {
+    wide(&x, f64, PS_1P5);
+    wide(&y, hdr_f64, HINV_MASS);
+    osf__fxw_mul(&krm, &x, &y);
+    wide(&y, hdr_f64, HRHO_MAX);
+    osf__fxw_mul(&krm, &krm, &y);  /* R_m at rho_max */
+    osf__fxw_mul(&kzr, &kzc, &krm); /* its C_z term of Z */
+    if (above(&krm, OSF_FX_R_M_MAX, OSF_Q_RATIO) || above(&kzr, OSF_FX_K_ZR1_MAX, OSF_Q_RATIO)) {
         return OSF_E_ENVELOPE_Z; /* *bad stays OSF_FIELD_NONE */
-    }
-    /* stored at rho_ref = 2^(1 - rho_shift) instead: x rho_ref / rho_max, at most 2 */
-    {
-        osf_fxw to_ref = osf__fxw_div(osf__fxw_from_q(2, t->rho_shift), wide(hdr_f64, HRHO_MAX));
-        if (!narrow(osf__fxw_mul(k_rm1, to_ref), OSF_FXQ_K_RM1, &p->k_rm1) ||
-            !narrow(osf__fxw_mul(k_zr1, to_ref), OSF_FXQ_K_ZR1, &p->k_zr1)) {
-            return OSF_E_ENVELOPE_Z; /* unreachable: 20 and 32 fit Q26 and Q25 */
-        }
     }
 
     /* k_zg1 = H n_fill g D_ref / v_i_min^2 */
-    k_zg1 = osf__fxw_mul(osf__fxw_mul(hn, wide(hdr_f64, HG)), wide(f64, PD_REF));
-    k_zg1 = osf__fxw_div(k_zg1, osf__fxw_mul(wide(hdr_f64, HV_MIN), wide(hdr_f64, HV_MIN)));
+    wide(&x, hdr_f64, HG);
+    osf__fxw_mul(&kzg, &hn, &x);
+    wide(&x, f64, PD_REF);
+    osf__fxw_mul(&kzg, &kzg, &x);
+    wide(&x, hdr_f64, HV_MIN);
+    osf__fxw_mul(&y, &x, &x);
+    osf__fxw_div(&kzg, &kzg, &y);
 
     /* envelope corners */
-    cosg = osf__fxw_from_q(osf__fx_cos_q30(t->gamma_max), OSF_FXQ_UNIT);
-    r = osf__fxw_div(wide(hdr_f64, HV_MIN), wide(hdr_f64, HV_MAX));
-    z = osf__fxw_sub(k_zr1, osf__fxw_mul(osf__fxw_mul(k_zg1, cosg), osf__fxw_mul(r, r)));
-    if (osf__fxw_cmp(z, osf__fxw_from_q(OSF_FX_Z_HARD_MAX, OSF_Q_RATIO)) > 0) {
+    wide(&y, hdr_f64, HV_MAX);
+    osf__fxw_div(&x, &x, &y); /* v_i_min / v_i_max */
+    osf__fxw_mul(&x, &x, &x);
+    osf__fxw_mul(&x, &x, &kzg);
+    osf__fxw_q(&y, osf__fx_cos_q30(t->gamma_max), OSF_FXQ_UNIT);
+    osf__fxw_mul(&x, &x, &y);
+    osf__fxw_sub(&x, &kzr, &x);
+    if (above(&x, OSF_FX_Z_HARD_MAX, OSF_Q_RATIO)) {
         return OSF_E_ENVELOPE_Z;
     }
-    r = osf__fxw_div(wide(hdr_f64, HRHO_MIN), wide(hdr_f64, HRHO_MAX));
-    z = osf__fxw_sub(osf__fxw_mul(k_zr1, r), k_zg1);
-    if (osf__fxw_cmp(z, osf__fxw_from_q(OSF_FX_Z_HARD_MIN, OSF_Q_RATIO)) < 0) {
-        return OSF_E_ENVELOPE_Z;
+    wide(&x, hdr_f64, HRHO_MIN);
+    wide(&y, hdr_f64, HRHO_MAX);
+    osf__fxw_div(&x, &x, &y);
+    osf__fxw_mul(&x, &x, &kzr);
+    osf__fxw_sub(&x, &x, &kzg);
+    osf__fxw_q(&y, OSF_FX_Z_HARD_MIN, OSF_Q_RATIO);
+    if (osf__fxw_cmp(&x, &y) < 0 || !narrow(&kzg, OSF_FXQ_K_ZG1, &p->k_zg1)) {
+        return OSF_E_ENVELOPE_Z; /* z_lo >= -2 bounds k_zg1 by 18: it fits */
     }
-    if (!narrow(k_zg1, OSF_FXQ_K_ZG1, &p->k_zg1)) {
-        return OSF_E_ENVELOPE_Z; /* unreachable: z_lo >= -2 bounds k_zg1 by 18 */
-    }
+
+    /* R_m and A at rho_ref = 2^(1 - rho_shift): x rho_ref / rho_max (<= 2) */
+    osf__fxw_q(&x, 2, t->rho_shift);
+    wide(&y, hdr_f64, HRHO_MAX);
+    osf__fxw_div(&x, &x, &y);
+    osf__fxw_mul(&krm, &krm, &x);
+    osf__fxw_mul(&kzr, &kzr, &x);
     /* k_ck in [0.01, 5] and k_f = S / 2 in [0.05, 1000]: one rounding from binary64 */
+    wide(&y, f64, PCK_PRE);
     s.e -= 1; /* S / 2, exact */
-    if (!narrow(wide(f64, PCK_PRE), OSF_Q_K_CK, &p->k_ck) || !narrow(s, OSF_Q_K_F, &p->k_f)) {
-        *bad = OSF_FIELD_S; /* unreachable: both bounded by their field ranges */
-        return OSF_E_FIELD_RANGE;
+    if (!narrow(&krm, OSF_FXQ_K_RM1, &p->k_rm1) || !narrow(&kzr, OSF_FXQ_K_ZR1, &p->k_zr1) ||
+        !narrow(&y, OSF_Q_K_CK, &p->k_ck) || !narrow(&s, OSF_Q_K_F, &p->k_f)) {
+        return OSF_E_ENVELOPE_Z; /* unreachable: 20, 32, 5, 1000 fit Q26, Q25, Q28, Q21 */
     }
     return OSF_OK;
 }
@@ -283,14 +344,19 @@ void osf__load_rm_range(const uint8_t *f64, osf_table *t)
         rm_min = (x < rm_min) ? x : rm_min;
         rm_max = (x > rm_max) ? x : rm_max;
     }
-    (void)osf__fxw_to_q(osf__fxw_mul(osf__fxw_from_q(t->rm_lo, OSF_Q_PARAM),
-                                     osf__fxw_from_q(rm_min, OSF_Q_PARAM)),
-                        OSF_Q_PARAM, &v);
-    t->rm_lo = v;
-    (void)osf__fxw_to_q(osf__fxw_mul(osf__fxw_from_q(t->rm_hi, OSF_Q_PARAM),
-                                     osf__fxw_from_q(rm_max, OSF_Q_PARAM)),
-                        OSF_Q_PARAM, &v);
-    t->rm_hi = v;
+    {
+        osf_fxw a, b;
+        osf__fxw_q(&a, t->rm_lo, OSF_Q_PARAM);
+        osf__fxw_q(&b, rm_min, OSF_Q_PARAM);
+        osf__fxw_mul(&a, &a, &b);
+        (void)osf__fxw_to_q(&a, OSF_Q_PARAM, &v);
+        t->rm_lo = v;
+        osf__fxw_q(&a, t->rm_hi, OSF_Q_PARAM);
+        osf__fxw_q(&b, rm_max, OSF_Q_PARAM);
+        osf__fxw_mul(&a, &a, &b);
+        (void)osf__fxw_to_q(&a, OSF_Q_PARAM, &v);
+        t->rm_hi = v;
+    }
     /* the same thresholds in Q26 for the per-call flags (round to nearest from Q40) */
     t->fl_rm_cutoff = (osf_ratio)osf__fx_rnd(t->rm_cutoff, OSF_Q_PARAM - OSF_Q_RATIO);
     t->fl_rm_lo = (osf_ratio)osf__fx_rnd(t->rm_lo, OSF_Q_PARAM - OSF_Q_RATIO);

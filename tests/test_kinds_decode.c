@@ -162,13 +162,15 @@ static void wide_arith(void)
     for (i = 0; i < 100000; i++) {
         uint64_t ba = rnd_pattern(), bb = rnd_pattern();
         long double a = (long double)dbl_of(ba), b = (long double)dbl_of(bb);
-        osf_fxw wa = osf__fxw_from_f64(ba), wb = osf__fxw_from_f64(bb);
+        osf_fxw wa, wb;
         long double r[3], want[3];
         int k;
         osf_fxw w[3];
-        w[0] = osf__fxw_mul(wa, wb);
-        w[1] = osf__fxw_div(wa, wb);
-        w[2] = osf__fxw_sub(wa, wb);
+        osf__fxw_bits(&wa, ba);
+        osf__fxw_bits(&wb, bb);
+        osf__fxw_mul(&w[0], &wa, &wb);
+        osf__fxw_div(&w[1], &wa, &wb);
+        osf__fxw_sub(&w[2], &wa, &wb);
         want[0] = a * b;
         want[1] = a / b;
         want[2] = a - b;
@@ -186,7 +188,7 @@ static void wide_arith(void)
                           want[k]);
             }
         }
-        OSF_CHECK(osf__fxw_cmp(wa, wb) == (a < b ? -1 : a > b ? 1 : 0), "fxw_cmp %.17Lg %.17Lg",
+        OSF_CHECK(osf__fxw_cmp(&wa, &wb) == (a < b ? -1 : a > b ? 1 : 0), "fxw_cmp %.17Lg %.17Lg",
                   a, b);
     }
     printf("measured osf_fxw mul/div/sub: worst relative error vs long double %.3Lg\n", worst);
