@@ -48,8 +48,8 @@
  *  V2 = V_i^2                   i64 Q44    25         1.6e5      3.28  (exact)
  *  qv = rho V_i^2               i64 Q44    0.25       2.56e5     2.05
  *  qs = qv k_f                  i64 Q34    0.0125     2.56e8     2.10
- *  fk = qs k_ck                 i64 Q32    1.25e-4    1.28e9     1.68
- *  F_max = fk J                 i64 Q30    1.27e-5    5.92e9     1.45
+ *  C_k (for F_max)              u32 Q27    1.0e-3     23.13      1.38  (from the Q56 C_k)
+ *  F_max = qs C_k               i64 Q30    1.27e-5    5.92e9     1.45
  *  F sum (mean): sum(F >> 10)   u64 Q20    0          1024 x 5.92e9  2.9 (1024 profiles)
  *  rho1 = rho / rho_ref         i32 Q31    0.0031     <1         1     (= rho << rho_shift,
  *                                                                  exact, no division)
@@ -89,7 +89,7 @@
 /* ---- Q formats (fractional bits) of the intermediates, see the range table ---- */
 #define OSF_FXQ_V2 44     /* V_i^2 and qv */
 #define OSF_FXQ_QS 34     /* qv k_f */
-#define OSF_FXQ_FK 32     /* qv k_f k_ck */
+#define OSF_FXQ_CK_F 27   /* C_k for F_max, unsigned 32 bits */
 #define OSF_FXQ_UNIT 30   /* r, r2, cos, u1 */
 #define OSF_FXQ_RHO1 31   /* rho / rho_ref */
 #define OSF_FXQ_T 29      /* gamma^2 for the cosine Horner */

@@ -142,22 +142,25 @@ static uint32_t flags_of(const osf_table *t, osf_ratio r_m, osf_ratio z)
 }
 
 /*
- * Eqs. 8 and 1 for one profile. Scaling and overflow: C_k = k_ck J is Q56 in int64
- * (<= 23.1, headroom 5.5) rounded to Q26 (headroom 1.38). F_max keeps 64-bit
- * precision all the way: qs = qv k_f (Q34, <= 2.56e8), fk = qs k_ck (Q32, <= 1.28e9),
- * F = fk J (Q30, <= 5.92e9, headroom 1.45), each by osf__fx_mul64.
+ * Eqs. 8 and 1 for one profile. Scaling and overflow: C_k = k_ck J is exact in Q56 int64
+ * (<= 23.1, headroom 5.5), rounded to Q26 for the result (headroom 1.38) and to Q27 in
+ * 32 unsigned bits for F_max (<= 23.1 < 32, headroom 1.38); qs = qv k_f (Q34, <= 2.56e8,
+ * headroom 2.1) and F = qs C_k (Q30, <= 5.92e9, headroom 1.45) by the 96-bit product.
  */
 static inline void eval(const osf_table *t, const osf_profile *p, const call_terms *c,
                         int32_t r_m, int32_t z, osf_profile_result *out)
 {
     int32_t j = j_of_z(z); /* Q28, > 0 */
+    int64_t ck56 = (int64_t)p->k_ck * (int64_t)j;
+    uint32_t ck27 = (uint32_t)osf__fx_rnd(ck56, OSF_Q_K_CK + OSF_FXQ_J - OSF_FXQ_CK_F);
     uint64_t qs = osf__fx_mulu(c->qv, (uint32_t)p->k_f, OSF_FXQ_V2 + OSF_Q_K_F - OSF_FXQ_QS);
-    uint64_t fk = osf__fx_mulu(qs, (uint32_t)p->k_ck, OSF_FXQ_QS + OSF_Q_K_CK - OSF_FXQ_FK);
     out->r_m = r_m;
     out->z = z;
-    out->j = (osf_ratio)osf__fx_rnd(j, OSF_FXQ_J - OSF_Q_RATIO);
-    out->c_k = (osf_ratio)osf__fx_mul(p->k_ck, j, OSF_Q_K_CK + OSF_FXQ_J - OSF_Q_RATIO);
-    out->f_max = (osf_force)osf__fx_mulu(fk, (uint32_t)j, OSF_FXQ_FK + OSF_FXQ_J - OSF_Q_FORCE);
+    /* J in (0.1, 4.63]: rounded Q28 -> Q26 in 32 unsigned bits (no wrap below 2^31) */
+    out->j = (osf_ratio)(((uint32_t)j + (1u << (OSF_FXQ_J - OSF_Q_RATIO - 1u))) >>
+                         (OSF_FXQ_J - OSF_Q_RATIO));
+    out->c_k = (osf_ratio)osf__fx_rnd(ck56, OSF_Q_K_CK + OSF_FXQ_J - OSF_Q_RATIO);
+    out->f_max = (osf_force)osf__fx_mulu(qs, ck27, OSF_FXQ_QS + OSF_FXQ_CK_F - OSF_Q_FORCE);
     out->flags = flags_of(t, r_m, z);
 }
 
