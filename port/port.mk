@@ -60,6 +60,7 @@ PT_TICK_cortex-m4f := 40
 PT_TICK_cortex-m3  := 40
 
 PORT_TIMEOUT := 300
+comma := ,
 PORT_OPT     := -O2
 
 # ---- fixtures made on the host, shared by every target --------------------------------
@@ -125,9 +126,11 @@ PORT_TEST_CFLAGS = $(STRICT) -Wno-double-promotion $(call KIND_DEF,$(NUMERIC)) $
 PORT_FSW_OBJ := $(patsubst fsw/%.c,$(TB)/fsw/%.o,$(FSW_SRC))
 PORT_PORT_OBJ := $(TB)/port/osf_port.o
 PORT_TAB_OBJ := $(TB)/fixtures/target_tables.o
-# the lead's flight suite joins for the kinds it supports on the host (TEST_KINDS)
+# the lead's flight suite joins for the kinds it supports on the host (TEST_KINDS); the
+# fixed kind's golden vectors (tests/golden, issue 3) run on every fixed target
 PORT_SUITES := $(TB)/tests/test_target.elf \
-               $(if $(filter $(NUMERIC),$(TEST_KINDS)),$(patsubst tests/%.c,$(TB)/tests/%.elf,$(FSW_TESTS)))
+               $(if $(filter $(NUMERIC),$(TEST_KINDS)),$(patsubst tests/%.c,$(TB)/tests/%.elf,$(FSW_TESTS))) \
+               $(if $(filter fixed,$(NUMERIC)),$(TB)/tests/test_kinds_golden.elf)
 
 $(TB)/fsw/%.o: fsw/%.c $(FSW_HDR)
 	@mkdir -p $(@D)
@@ -161,6 +164,10 @@ $(TB)/tests/test_fsw.elf: tests/test_fsw.c tests/osf_test.h $(TB)/fixtures/mains
 	@mkdir -p $(@D)
 	$(PCC) $(PORT_TEST_CFLAGS) $< $(filter %.o,$^) $(PT_LD_$(TARGET)) -o $@ -lm
 
+$(TB)/tests/test_kinds_golden.elf: tests/test_kinds_golden.c tests/golden/fixed_vectors.h tests/osf_test.h $(PORT_FSW_OBJ) $(PORT_PORT_OBJ)
+	@mkdir -p $(@D)
+	$(PCC) $(PORT_TEST_CFLAGS) $< $(PORT_FSW_OBJ) $(PORT_PORT_OBJ) $(PT_LD_$(TARGET)) -o $@
+
 $(TB)/bench.elf: tests/target/bench_target.c $(PORT_TAB_OBJ) $(PORT_FSW_OBJ) $(PORT_PORT_OBJ)
 	@mkdir -p $(@D)
 	$(PCC) $(PORT_TEST_CFLAGS) $< $(PORT_TAB_OBJ) $(PORT_FSW_OBJ) $(PORT_PORT_OBJ) $(PT_LD_$(TARGET)) -Wl,-Map,$@.map -o $@ -lm
@@ -178,28 +185,21 @@ $(TB)/static.txt: $(PORT_FSW_OBJ) port/static-figures.sh port/stack.awk
 $(TB)/bench.out: $(TB)/bench.elf
 	@sh port/run-bench.sh $@ "$(if $(PT_TICK_$(TARGET)),-icount shift=0$(comma)align=off$(comma)sleep=off)" $(PRUN) $<
 
-comma := ,
 $(TB)/bench.ranges: $(TB)/bench.elf
 	awk -v dir=$(TB)/fsw -f port/fsw-ranges.awk $<.map > $@.$$$$.tmp && mv $@.$$$$.tmp $@
 
-$(TB)/bench.counts: $(TB)/bench.elf $(TB)/bench.ranges
-	@mark=$$($(PTOOL)nm $< | awk '$$3 == "osf_bench_mark" { print $$1 }'); \
-	 test -n "$$mark" || { echo "$(PKEY): no osf_bench_mark in $<"; exit 1; }; \
-	 mark=$$(printf '0x%x' $$(( 0x$$mark & ~1 ))); \
-	 ranges=$$(paste -sd, $(TB)/bench.ranges),$$mark+1; \
-	 timeout $(PORT_TIMEOUT) $(PRUN) $< -singlestep -d exec,nochain -dfilter $$ranges -D $(TB)/bench.$$$$.trace >/dev/null 2>&1 \
-	   || { echo "$(PKEY): trace run of $< failed"; exit 1; }; \
-	 awk -v mark=$$mark -v ranges=$(TB)/bench.ranges -f port/insn-count.awk $(TB)/bench.$$$$.trace > $@.$$$$.tmp; \
-	 st=$$?; rm -f $(TB)/bench.$$$$.trace; test $$st -eq 0 && mv $@.$$$$.tmp $@ || { rm -f $@.$$$$.tmp; exit 1; }
+$(TB)/bench.counts: $(TB)/bench.elf $(TB)/bench.ranges port/trace-run.sh port/insn-count.awk
+	@tr=$(TB)/bench.$$$$.trace; \
+	 mark=$$(sh port/trace-run.sh $< $(TB)/bench.ranges $$tr $(PTOOL) $(PRUN)) || exit 1; \
+	 awk -v mark=$$mark -v ranges=$(TB)/bench.ranges -f port/insn-count.awk $$tr > $@.$$$$.tmp; \
+	 st=$$?; rm -f $$tr; test $$st -eq 0 && mv $@.$$$$.tmp $@ || { rm -f $@.$$$$.tmp; exit 1; }
 
 # where the instructions of one call go, per function (CALL=2: predict, 16 profiles)
 port-profile: $(TB)/bench.elf $(TB)/bench.ranges
-	@mark=$$($(PTOOL)nm $< | awk '$$3 == "osf_bench_mark" { print $$1 }'); \
-	 mark=$$(printf '0x%x' $$(( 0x$$mark & ~1 ))); \
-	 ranges=$$(paste -sd, $(TB)/bench.ranges),$$mark+1; \
-	 timeout $(PORT_TIMEOUT) $(PRUN) $< -singlestep -d exec,nochain -dfilter $$ranges -D $(TB)/profile.$$$$.trace >/dev/null 2>&1; \
-	 awk -v mark=$$mark -v ranges=$(TB)/bench.ranges -v call=$(or $(CALL),2) -f port/insn-profile.awk $(TB)/profile.$$$$.trace | sort -rn; \
-	 rm -f $(TB)/profile.$$$$.trace
+	@tr=$(TB)/profile.$$$$.trace; \
+	 mark=$$(sh port/trace-run.sh $< $(TB)/bench.ranges $$tr $(PTOOL) $(PRUN)) || exit 1; \
+	 awk -v mark=$$mark -v ranges=$(TB)/bench.ranges -v call=$(or $(CALL),2) -f port/insn-count.awk $$tr | sort -rn; \
+	 rm -f $$tr
 .PHONY: port-profile
 
 PORT_BENCH_IN := $(TB)/static.txt $(if $(PALONE),$(TB)/alone.txt) $(TB)/bench.out \
