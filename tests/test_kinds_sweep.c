@@ -126,7 +126,8 @@ typedef struct {
     char where[200];
 } worst;
 
-static worst w_ck, w_f, w_z, w_rm, w_env;
+static worst w_ck, w_f, w_z, w_rm, w_env;       /* osf_predict */
+static worst a_ck, a_f, a_z;                     /* osf_profile_at */
 
 static void note(worst *w, long double e, const char *tab, unsigned k, double v, double rho,
                  double gam, double rm)
@@ -157,10 +158,16 @@ static void check_profile(const char *tab, unsigned k, const osf_profile_result 
     long double e_f = rel((long double)osfh_d_force(r->f_max), o->f);
     long double e_z = fabsl((long double)osfh_d_ratio(r->z) - o->z);
     long double e_rm = rel((long double)osfh_d_ratio(r->r_m), o->r_m);
-    note(&w_ck, e_ck, tab, k, v, rho, gam, rm);
-    note(&w_f, e_f, tab, k, v, rho, gam, rm);
-    note(&w_z, e_z, tab, k, v, rho, gam, rm);
-    note(&w_rm, e_rm, tab, k, v, rho, gam, rm);
+    if (rm < 0) {
+        note(&w_ck, e_ck, tab, k, v, rho, gam, rm);
+        note(&w_f, e_f, tab, k, v, rho, gam, rm);
+        note(&w_z, e_z, tab, k, v, rho, gam, rm);
+        note(&w_rm, e_rm, tab, k, v, rho, gam, rm);
+    } else {
+        note(&a_ck, e_ck, tab, k, v, rho, gam, rm);
+        note(&a_f, e_f, tab, k, v, rho, gam, rm);
+        note(&a_z, e_z, tab, k, v, rho, gam, rm);
+    }
     n_profiles++;
     if (!(e_ck <= TOL_REL)) {
         if (fails_ck++ < 5) OSF_CHECK(0, "%s p%u V %.9g rho %.9g g %.9g: C_k %.9Lg want %.9Lg", tab,
@@ -378,11 +385,14 @@ int main(int argc, char **argv)
     }
     printf("measured bundled tables: %lu predict calls, %lu profile evaluations\n", n_points,
            n_profiles);
-    report("C_k relative error (bundled)", &w_ck, "");
-    report("F_max relative error (bundled)", &w_f, "");
-    report("Z absolute error (bundled)", &w_z, "");
-    report("R_m relative error (bundled; fixed: Q26 input quantisation of osf_profile_at)", &w_rm, "");
-    report("envelope relative error (bundled)", &w_env, "");
+    report("C_k relative error (bundled, osf_predict)", &w_ck, "");
+    report("F_max relative error (bundled, osf_predict)", &w_f, "");
+    report("Z absolute error (bundled, osf_predict)", &w_z, "");
+    report("R_m relative error (bundled, osf_predict)", &w_rm, "");
+    report("envelope relative error (bundled, osf_predict)", &w_env, "");
+    report("C_k relative error (bundled, osf_profile_at)", &a_ck, "");
+    report("F_max relative error (bundled, osf_profile_at)", &a_f, "");
+    report("Z absolute error (bundled, osf_profile_at)", &a_z, "");
     OSF_CHECK(fails_ck == 0 && fails_f == 0 && fails_z == 0,
               "bundled: %lu C_k, %lu F_max, %lu Z points outside the bounds", fails_ck, fails_f,
               fails_z);
@@ -391,11 +401,17 @@ int main(int argc, char **argv)
     memset(&w_z, 0, sizeof w_z);
     memset(&w_rm, 0, sizeof w_rm);
     memset(&w_env, 0, sizeof w_env);
+    memset(&a_ck, 0, sizeof a_ck);
+    memset(&a_f, 0, sizeof a_f);
+    memset(&a_z, 0, sizeof a_z);
     fails_ck = fails_f = fails_z = 0;
     random_tables();
-    report("C_k relative error (random tables)", &w_ck, "");
-    report("F_max relative error (random tables)", &w_f, "");
-    report("Z absolute error (random tables)", &w_z, "");
+    report("C_k relative error (random tables, osf_predict)", &w_ck, "");
+    report("F_max relative error (random tables, osf_predict)", &w_f, "");
+    report("Z absolute error (random tables, osf_predict)", &w_z, "");
+    report("C_k relative error (random tables, osf_profile_at)", &a_ck, "");
+    report("F_max relative error (random tables, osf_profile_at)", &a_f, "");
+    report("Z absolute error (random tables, osf_profile_at)", &a_z, "");
     OSF_CHECK(fails_ck == 0 && fails_f == 0 && fails_z == 0,
               "random tables: %lu C_k, %lu F_max, %lu Z points outside the bounds", fails_ck,
               fails_f, fails_z);
