@@ -14,7 +14,7 @@
 #elif defined(OSF_NUMERIC_FLOAT)
 #define COS_TOL 2.5e-7 /* a few binary32 ulps */
 #else
-#define COS_TOL 5e-9
+#define COS_TOL 1e-8 /* fit 2.2e-10 + half an LSB of the Q26 result (7.5e-9) */
 #endif
 
 int main(void)

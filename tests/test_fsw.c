@@ -689,11 +689,17 @@ static void test_flags(void)
     {
         /* Z >= 0.8: the profile with the largest H n_fill C_z at a large R_m */
         int best = 0;
-        for (k = 1; k < tab.count; k++) {
-            if (osfh_d_param(tab.profile[k].k_zc) > osfh_d_param(tab.profile[best].k_zc))
+        long double zc_best = 0;
+        for (k = 0; k < tab.count; k++) {
+            ref_profile p = ref_of(osf_mains_image, k);
+            long double zc = p.h * p.n_fill * p.c_z; /* Z per unit R_m (Eq. 10) */
+            if (zc > zc_best) {
+                zc_best = zc;
                 best = (int)k;
+            }
         }
-        OSF_CHECK(osf_profile_at(&tab, (uint32_t)best, &in, osfh_ratio(0.9 / osfh_d_param(tab.profile[best].k_zc) + 0.001), &r) == OSF_OK,
+        OSF_CHECK(osf_profile_at(&tab, (uint32_t)best, &in,
+                                 osfh_ratio((double)(0.9L / zc_best) + 0.001), &r) == OSF_OK,
                   "Z near 0.9");
         OSF_CHECK((r.flags & OSF_FLAG_Z_ABOVE_FIT) != 0 && osfh_d_ratio(r.j) > 0,
                   "Z >= 0.8 flagged, J still positive");

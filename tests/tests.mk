@@ -1,5 +1,5 @@
 # tests/ - make test runs every suite; test-host runs the host suites for every kind.
-TEST_KINDS ?= double float
+TEST_KINDS ?= double float fixed
 SAN_BIN   = $(BUILD)/san/bin
 TEST_BIN  = $(BUILD)/san/tests
 GEN       = $(BUILD)/gen
