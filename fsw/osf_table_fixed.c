@@ -197,60 +197,36 @@ static void store(osf_profile *p, uint32_t i, osf_param v)
     }
 }
 
-/*
- * Derived constants and the envelope, all in wide values (no overflow, 2^-62 relative):
- * consistency of sqrt_s, s_1p5, hn, ck_prefactor with their sources (as the double kind),
- * then the fixed-only bounds of the range table: k_zc = hn C_z <= 64, at rho_max R_m =
- * s_1p5 rho_max / m <= 10 and its C_z term k_zc R_m <= 16; then Z at the two corners of
- * the envelope inside [-2, 1.2] (Z rises with rho and V_i, falls with cos gamma):
- *   z_hi = A(rho_max) - k_zg1 cos(gamma_max) (v_i_min / v_i_max)^2,
- *   z_lo = A(rho_max) rho_min / rho_max - k_zg1,  k_zg1 = hn g D_ref / v_i_min^2,
- * which also bounds k_zg1 by 18. R_m and A are stored at rho_ref (x rho_ref / rho_max <= 2).
- */
-osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
-                                    const osf_table *t, osf_profile *p, osf_field *bad)
+/* Consistency of sqrt_s, s_1p5, hn and ck_prefactor with their sources (as the double
+ * kind), in wide values. OSF_FIELD_NONE when all agree. */
+static osf_field derived_ok(const uint8_t *f64)
 {
-    osf_fxw s, sq, hn, x, y, kzc, krm, kzr, kzg;
-    uint32_t i;
-
-    for (i = 0u; i < OSF_IMAGE_PROFILE_F64; i++) {
-        int64_t v = 0;
-        osf_status st = field(f64, i, &profile_range[i], PROFILE_OPEN, &v);
-        if (st != OSF_OK) {
-            *bad = (osf_field)((uint32_t)OSF_FIELD_H + i);
-            return st;
-        }
-        store(p, i, v);
-    }
-
+    osf_fxw s, sq, x, y, z;
     wide(&s, f64, PS);
     wide(&sq, f64, PSQRT_S);
-    wide(&hn, f64, PHN);
     osf__fxw_mul(&x, &sq, &sq);
     if (!close_rel(&x, &s)) {
-        *bad = OSF_FIELD_SQRT_S;
-        return OSF_E_FIELD_DERIVED;
+        return OSF_FIELD_SQRT_S;
     }
     osf__fxw_mul(&x, &s, &sq);
     wide(&y, f64, PS_1P5);
     if (!close_rel(&y, &x)) {
-        *bad = OSF_FIELD_S_1P5;
-        return OSF_E_FIELD_DERIVED;
+        return OSF_FIELD_S_1P5;
     }
     wide(&x, f64, PH);
     wide(&y, f64, PN_FILL);
     osf__fxw_mul(&x, &x, &y);
-    if (!close_rel(&hn, &x)) {
-        *bad = OSF_FIELD_HN;
-        return OSF_E_FIELD_DERIVED;
+    wide(&y, f64, PHN);
+    if (!close_rel(&y, &x)) {
+        return OSF_FIELD_HN;
     }
     /* (2 sqrt(S) / D_ref - S_fb I_fb / S) C_z / I_chute */
     wide(&y, f64, PD_REF);
     osf__fxw_div(&x, &sq, &y);
     x.e += 1; /* x 2, exact (sqrt_s > 0) */
     wide(&y, f64, PS_FB);
-    wide(&kzc, f64, PI_FB); /* scratch */
-    osf__fxw_mul(&y, &y, &kzc);
+    wide(&z, f64, PI_FB);
+    osf__fxw_mul(&y, &y, &z);
     osf__fxw_div(&y, &y, &s);
     osf__fxw_sub(&x, &x, &y);
     wide(&y, f64, PC_Z);
@@ -258,15 +234,26 @@ osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
     wide(&y, f64, PI_CHUTE);
     osf__fxw_div(&x, &x, &y);
     wide(&y, f64, PCK_PRE);
-    if (!close_rel(&y, &x)) {
-        *bad = OSF_FIELD_CK_PREFACTOR;
-        return OSF_E_FIELD_DERIVED;
-    }
+    return close_rel(&y, &x) ? OSF_FIELD_NONE : OSF_FIELD_CK_PREFACTOR;
+}
 
-    /* fixed-only bounds (range table) */
+/*
+ * Kernel constants and the envelope, in wide values (no overflow, 2^-62 relative): the
+ * fixed-only bounds of the range table, k_zc = hn C_z <= 64, at rho_max R_m = s_1p5
+ * rho_max / m <= 10 and its C_z term A = k_zc R_m <= 16; then Z at the two corners of the
+ * envelope inside [-2, 1.2] (Z rises with rho and V_i, falls with cos gamma):
+ *   z_hi = A - k_zg1 cos(gamma_max) (v_i_min / v_i_max)^2,
+ *   z_lo = A rho_min / rho_max - k_zg1,  k_zg1 = hn g D_ref / v_i_min^2,
+ * which also bounds k_zg1 by 18. R_m and A are stored at rho_ref (x rho_ref / rho_max <= 2).
+ */
+static osf_status kernel(const uint8_t *hdr_f64, const uint8_t *f64, const osf_table *t,
+                         osf_profile *p, osf_field *bad)
+{
+    osf_fxw hn, x, y, kz, krm, kzr;
+    wide(&hn, f64, PHN);
     wide(&y, f64, PC_Z);
-    osf__fxw_mul(&kzc, &hn, &y);
-    if (!narrow(&kzc, OSF_Q_K_ZC, &p->k_zc) || p->k_zc > OSF_FX_K_ZC_MAX) {
+    osf__fxw_mul(&kz, &hn, &y); /* k_zc */
+    if (!narrow(&kz, OSF_Q_K_ZC, &p->k_zc) || p->k_zc > OSF_FX_K_ZC_MAX) {
         *bad = OSF_FIELD_HN;
         return OSF_E_FIELD_RANGE;
     }
@@ -275,25 +262,25 @@ osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
     osf__fxw_mul(&krm, &x, &y);
     wide(&y, hdr_f64, HRHO_MAX);
     osf__fxw_mul(&krm, &krm, &y);  /* R_m at rho_max */
-    osf__fxw_mul(&kzr, &kzc, &krm); /* its C_z term of Z */
+    osf__fxw_mul(&kzr, &kz, &krm); /* its C_z term of Z */
     if (above(&krm, OSF_FX_R_M_MAX, OSF_Q_RATIO) || above(&kzr, OSF_FX_K_ZR1_MAX, OSF_Q_RATIO)) {
         return OSF_E_ENVELOPE_Z; /* *bad stays OSF_FIELD_NONE */
     }
 
-    /* k_zg1 = H n_fill g D_ref / v_i_min^2 */
+    /* k_zg1 = H n_fill g D_ref / v_i_min^2 (kz from here on) */
     wide(&x, hdr_f64, HG);
-    osf__fxw_mul(&kzg, &hn, &x);
+    osf__fxw_mul(&kz, &hn, &x);
     wide(&x, f64, PD_REF);
-    osf__fxw_mul(&kzg, &kzg, &x);
+    osf__fxw_mul(&kz, &kz, &x);
     wide(&x, hdr_f64, HV_MIN);
     osf__fxw_mul(&y, &x, &x);
-    osf__fxw_div(&kzg, &kzg, &y);
+    osf__fxw_div(&kz, &kz, &y);
 
     /* envelope corners */
     wide(&y, hdr_f64, HV_MAX);
     osf__fxw_div(&x, &x, &y); /* v_i_min / v_i_max */
     osf__fxw_mul(&x, &x, &x);
-    osf__fxw_mul(&x, &x, &kzg);
+    osf__fxw_mul(&x, &x, &kz);
     osf__fxw_q(&y, osf__fx_cos_q30(t->gamma_max), OSF_FXQ_UNIT);
     osf__fxw_mul(&x, &x, &y);
     osf__fxw_sub(&x, &kzr, &x);
@@ -304,9 +291,9 @@ osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
     wide(&y, hdr_f64, HRHO_MAX);
     osf__fxw_div(&x, &x, &y);
     osf__fxw_mul(&x, &x, &kzr);
-    osf__fxw_sub(&x, &x, &kzg);
+    osf__fxw_sub(&x, &x, &kz);
     osf__fxw_q(&y, OSF_FX_Z_HARD_MIN, OSF_Q_RATIO);
-    if (osf__fxw_cmp(&x, &y) < 0 || !narrow(&kzg, OSF_FXQ_K_ZG1, &p->k_zg1)) {
+    if (osf__fxw_cmp(&x, &y) < 0 || !narrow(&kz, OSF_FXQ_K_ZG1, &p->k_zg1)) {
         return OSF_E_ENVELOPE_Z; /* z_lo >= -2 bounds k_zg1 by 18: it fits */
     }
 
@@ -317,13 +304,34 @@ osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
     osf__fxw_mul(&krm, &krm, &x);
     osf__fxw_mul(&kzr, &kzr, &x);
     /* k_ck in [0.01, 5] and k_f = S / 2 in [0.05, 1000]: one rounding from binary64 */
-    wide(&y, f64, PCK_PRE);
-    s.e -= 1; /* S / 2, exact */
+    wide(&x, f64, PCK_PRE);
+    wide(&y, f64, PS);
+    y.e -= 1; /* S / 2, exact */
     if (!narrow(&krm, OSF_FXQ_K_RM1, &p->k_rm1) || !narrow(&kzr, OSF_FXQ_K_ZR1, &p->k_zr1) ||
-        !narrow(&y, OSF_Q_K_CK, &p->k_ck) || !narrow(&s, OSF_Q_K_F, &p->k_f)) {
+        !narrow(&x, OSF_Q_K_CK, &p->k_ck) || !narrow(&y, OSF_Q_K_F, &p->k_f)) {
         return OSF_E_ENVELOPE_Z; /* unreachable: 20, 32, 5, 1000 fit Q26, Q25, Q28, Q21 */
     }
     return OSF_OK;
+}
+
+osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
+                                    const osf_table *t, osf_profile *p, osf_field *bad)
+{
+    uint32_t i;
+    for (i = 0u; i < OSF_IMAGE_PROFILE_F64; i++) {
+        int64_t v = 0;
+        osf_status st = field(f64, i, &profile_range[i], PROFILE_OPEN, &v);
+        if (st != OSF_OK) {
+            *bad = (osf_field)((uint32_t)OSF_FIELD_H + i);
+            return st;
+        }
+        store(p, i, v);
+    }
+    *bad = derived_ok(f64);
+    if (*bad != OSF_FIELD_NONE) {
+        return OSF_E_FIELD_DERIVED;
+    }
+    return kernel(hdr_f64, f64, t, p, bad);
 }
 
 /*
