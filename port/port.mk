@@ -256,9 +256,13 @@ test-bench-host:
 	@$(PORT_BENCH_HOST) --samples 15 --calls 500 > build/host-double/bench-quick.txt
 	@sh port/check-bench-host.sh build/host-double/bench-quick.txt
 
-EXTRA_TESTS   += test-targets test-bench-host
+# the checkers themselves reject what they must (port/selftest.sh)
+test-port-selftest:
+	@sh port/selftest.sh
+
+EXTRA_TESTS   += test-port-selftest test-targets test-bench-host
 BENCH_TARGETS += bench-host bench-targets
-.PHONY: test-targets bench-targets bench-host test-bench-host
+.PHONY: test-targets bench-targets bench-host test-bench-host test-port-selftest
 
 # make bench: every BENCH_TARGETS entry (expanded once all fragments are read)
 .SECONDEXPANSION:
