@@ -9,7 +9,8 @@
  *
  * Bounds (issue 3): fixed  C_k, F_max within 1e-4 relative, Z within 1e-5 absolute;
  *                   float  C_k, F_max within 1e-5 relative (Z within 1e-5 absolute);
- *                   double 1e-9 relative / absolute (sanity).
+ *                   double 1e-7 relative, Z 1e-8 (the cosine fit's 2.2e-10 times Z's
+ *                   gravity term; sanity).
  * Coverage per bundled table: a V_i x rho x gamma grid, 1e5 pseudo-random predict calls
  * (every profile each), 1e5 pseudo-random osf_profile_at calls over the mass ratio; then
  * pseudo-random tables anywhere in the validator's limits (the range table's corners),
@@ -35,8 +36,10 @@
 #define TOL_REL 1e-5L
 #define TOL_Z 1e-5L
 #else
-#define TOL_REL 1e-9L
-#define TOL_Z 1e-9L
+/* double: limited by the shared cosine fit (2.2e-10) times the gravity term of Z (<= 18):
+ * 4e-9 in Z, times |dJ/dZ| / J <= 18 in C_k */
+#define TOL_REL 1e-7L
+#define TOL_Z 1e-8L
 #endif
 
 #define N_RANDOM 100000
@@ -149,6 +152,10 @@ static long double rel(long double got, long double want)
 }
 
 static unsigned long fails_ck, fails_f, fails_z, n_points, n_profiles;
+#if defined(OSF_NUMERIC_FIXED)
+static double k_seen[4]; /* largest kernel constants / their range-table bounds */
+#endif
+static double f_seen;    /* largest F_max met */
 
 /* Compare one profile result against the reference. */
 static void check_profile(const char *tab, unsigned k, const osf_profile_result *r,
@@ -169,6 +176,7 @@ static void check_profile(const char *tab, unsigned k, const osf_profile_result 
         note(&a_z, e_z, tab, k, v, rho, gam, rm);
     }
     n_profiles++;
+    if ((double)o->f > f_seen) f_seen = (double)o->f;
     if (!(e_ck <= TOL_REL)) {
         if (fails_ck++ < 5) OSF_CHECK(0, "%s p%u V %.9g rho %.9g g %.9g: C_k %.9Lg want %.9Lg", tab,
                                       k, v, rho, gam, (long double)osfh_d_ratio(r->c_k), o->c_k);
@@ -232,7 +240,14 @@ static double urand(void)
     return (double)((rng_state * 2685821657736338717ull) >> 11) * (1.0 / 9007199254740992.0);
 }
 static double uniform(double a, double b) { return a + (b - a) * urand(); }
-static double loguni(double a, double b) { return a * pow(b / a, urand()); }
+static int corner_bias; /* when set, a third of the draws land on each end of the range */
+static double loguni(double a, double b)
+{
+    double u = urand();
+    if (corner_bias && u < 1.0 / 3.0) return a;
+    if (corner_bias && u > 2.0 / 3.0) return b;
+    return a * pow(b / a, urand());
+}
 
 static void sweep_table(const char *tab, const osf_table *t, const ref_table *rt, long n_random,
                         int grid, long n_rm)
@@ -306,6 +321,7 @@ static void random_tables(void)
     static ref_table rt;
     int n, accepted = 0;
     for (n = 0; n < N_TABLES; n++) {
+        corner_bias = (n % 2) == 1;
         unsigned k, count = 1u + (unsigned)(urand() * 4);
         size_t len;
         osf_diag d;
@@ -351,11 +367,98 @@ static void random_tables(void)
         }
         accepted++;
         ref_from_image(img, &rt);
+#if defined(OSF_NUMERIC_FIXED)
+        /* the kernel constants stay inside the range table's bounds (fsw/osf_fixed.h) */
+        for (k = 0; k < count; k++) {
+            const osf_profile *p = &t.profile[k];
+            double v[4];
+            int b;
+            v[0] = ldexp(p->k_rm1, -26) / 20.0;
+            v[1] = ldexp(p->k_zr1, -25) / 32.0;
+            v[2] = ldexp(p->k_zg1, -26) / 18.0;
+            v[3] = ldexp(p->k_zc, -24) / 64.0;
+            for (b = 0; b < 4; b++) {
+                k_seen[b] = v[b] > k_seen[b] ? v[b] : k_seen[b];
+                OSF_CHECK(v[b] <= 1.0 && v[b] >= 0.0, "random table %d profile %u: kernel "
+                          "constant %d at %.3g of its range-table bound", n, k, b, v[b]);
+            }
+        }
+#endif
         sweep_table("random", &t, &rt, N_PER_TABLE, 0, N_PER_TABLE / 4);
     }
-    printf("measured random tables: %d of %d accepted by the %s validator and swept\n", accepted,
-           N_TABLES, OSF_NUMERIC_NAME);
+    corner_bias = 0;
+    printf("measured random tables: %d of %d accepted by the %s validator and swept (half of "
+           "them drawn at the ends of each field's limits)\n", accepted, N_TABLES,
+           OSF_NUMERIC_NAME);
+#if defined(OSF_NUMERIC_FIXED)
+    printf("measured largest kernel constants over the accepted tables, as a fraction of their "
+           "range-table bound: k_rm1 %.3f, k_zr1 %.3f, k_zg1 %.3f, k_zc %.3f\n", k_seen[0],
+           k_seen[1], k_seen[2], k_seen[3]);
+#endif
+    printf("measured largest F_max seen: %.4g N (range-table bound 5.92e9 N)\n", f_seen);
     OSF_CHECK(accepted >= N_TABLES / 20, "enough random tables accepted (%d)", accepted);
+}
+
+/* Hand-made tables at the edges of the range table, each swept: the largest load the
+ * limits allow together (S 2000 m^2, prefactor ~5, V_i 400 m/s, rho 1.6), and a C_z term
+ * of Z of 15 (bound 16) balanced by gravity. */
+static void corner_tables(void)
+{
+    static osfh_table ht;
+    static uint8_t img[OSF_IMAGE_MAX_BYTES];
+    static osf_table t;
+    static ref_table rt;
+    int c;
+    for (c = 0; c < 2; c++) {
+        osfh_profile *p = &ht.p[0];
+        size_t len;
+        osf_diag d;
+        osf_status st;
+        osfh_table_defaults(&ht);
+        snprintf(ht.stage, sizeof ht.stage, "%s", c == 0 ? "corner-load" : "corner-z");
+        ht.count = 1;
+        memset(p, 0, sizeof *p);
+        snprintf(p->test, sizeof p->test, "%s", c == 0 ? "C0" : "C1");
+        snprintf(p->member, sizeof p->member, "M");
+        p->r_m_test = 0.05;
+        p->v_i_test = 83.0;
+        p->c_k_test = 0.7;
+        p->cos_gamma_test = 1.0;
+        if (c == 0) {
+            ht.mass = 1e5;
+            ht.v_i_min = 399.0;
+            ht.v_i_max = 400.0;
+            ht.rho_min = 1.59;
+            ht.rho_max = 1.6;
+            p->h = 0.1;
+            p->n_fill = 0.5;
+            p->s = 2000.0;
+            p->d_ref = 17.9;
+            p->c_z = 1.0;
+            p->i_chute = 1.0;
+        } else {
+            double g = 9.80665;
+            ht.v_i_min = 100.0;
+            ht.v_i_max = 105.0;
+            ht.rho_min = 1.59;
+            ht.rho_max = 1.6;
+            ht.gamma_max = 0.0;
+            p->h = 5.0;
+            p->d_ref = 100.0;
+            p->n_fill = 14.5 * 105.0 * 105.0 / (5.0 * g * 100.0);
+            p->c_z = 0.25;
+            p->s = 100.0;
+            p->i_chute = 1.0;
+            ht.mass = 1.6 * pow(100.0, 1.5) * (5.0 * p->n_fill * 0.25) / 15.0;
+        }
+        len = osfh_image_encode(&ht, img, sizeof img);
+        st = osf_table_load(img, len, &t, &d);
+        OSF_CHECK(st == OSF_OK, "corner table %d loads: %s %s", c, osf_status_name(st),
+                  osf_field_name(d.field));
+        if (st != OSF_OK) continue;
+        ref_from_image(img, &rt);
+        sweep_table(c == 0 ? "corner-max-load" : "corner-z-term-15", &t, &rt, 2000, 1, 500);
+    }
 }
 
 int main(int argc, char **argv)
@@ -405,15 +508,16 @@ int main(int argc, char **argv)
     memset(&a_f, 0, sizeof a_f);
     memset(&a_z, 0, sizeof a_z);
     fails_ck = fails_f = fails_z = 0;
+    corner_tables();
     random_tables();
-    report("C_k relative error (random tables, osf_predict)", &w_ck, "");
-    report("F_max relative error (random tables, osf_predict)", &w_f, "");
-    report("Z absolute error (random tables, osf_predict)", &w_z, "");
-    report("C_k relative error (random tables, osf_profile_at)", &a_ck, "");
-    report("F_max relative error (random tables, osf_profile_at)", &a_f, "");
-    report("Z absolute error (random tables, osf_profile_at)", &a_z, "");
+    report("C_k relative error (corner and random tables, osf_predict)", &w_ck, "");
+    report("F_max relative error (corner and random tables, osf_predict)", &w_f, "");
+    report("Z absolute error (corner and random tables, osf_predict)", &w_z, "");
+    report("C_k relative error (corner and random tables, osf_profile_at)", &a_ck, "");
+    report("F_max relative error (corner and random tables, osf_profile_at)", &a_f, "");
+    report("Z absolute error (corner and random tables, osf_profile_at)", &a_z, "");
     OSF_CHECK(fails_ck == 0 && fails_f == 0 && fails_z == 0,
-              "random tables: %lu C_k, %lu F_max, %lu Z points outside the bounds", fails_ck,
+              "corner and random tables: %lu C_k, %lu F_max, %lu Z points outside the bounds", fails_ck,
               fails_f, fails_z);
     return osf_test_end("test_kinds_sweep");
 }
