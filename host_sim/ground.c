@@ -10,6 +10,9 @@
 
 #include "atmos.h"
 #include "osf_host.h"
+#include "osf_kind.h"
+
+#include <time.h>
 
 static void errf(char *err, const char *fmt, ...)
 {
@@ -1172,6 +1175,273 @@ int osfg_table_read(const char *path, osf_table *t, char *err)
              osf_status_name(st), osf_field_name(d.field), (int)d.profile,
              (unsigned)d.offset);
         return -1;
+    }
+    return 0;
+}
+
+/* ================================================================== Monte Carlo */
+
+const double osfg_mc_pct[OSFG_MC_NPCT] = {50.0, 90.0, 99.0, 99.87};
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double clip(double x, double lo, double hi, size_t *count)
+{
+    if (x < lo) {
+        (*count)++;
+        return lo;
+    }
+    if (x > hi) {
+        (*count)++;
+        return hi;
+    }
+    return x;
+}
+
+void osfg_mc_free(osfg_mc_result *r)
+{
+    free(r->hist);
+    r->hist = NULL;
+}
+
+int osfg_mc_run(const osf_table *t, const osfg_mc_cfg *c, osfg_mc_result *r, char *err)
+{
+    size_t nm = c->members, rows = c->members + 1, i, j, k, acc = 0;
+    double *val, s15[OSF_MAX_PROFILES], t0 = now_s(), t1;
+    double vlo = osfh_d_speed(t->v_i_min), vhi = osfh_d_speed(t->v_i_max);
+    double rlo = osfh_d_density(t->rho_min), rhi = osfh_d_density(t->rho_max);
+    double ghi = osfh_d_angle(t->gamma_max), m0 = osfh_d_param(t->mass);
+    osfg_rng g;
+    memset(r, 0, sizeof(*r));
+    if (nm < 1 || nm > OSFG_MAX_MEMBERS || c->samples < 1 || c->bins < 1 ||
+        t->magic_ok != OSF_TABLE_VALID || t->count == 0) {
+        errf(err, "Monte Carlo: members %zu (1..%d), samples %zu, bins %zu must be >= 1 and "
+                  "the table loaded", nm, OSFG_MAX_MEMBERS, c->samples, c->bins);
+        return -1;
+    }
+    if (!(c->v_mean > 0.0) || !(c->v_sd >= 0.0) || !(c->alt_sd >= 0.0) ||
+        !(c->rho_sd_frac >= 0.0) || !(c->gamma_sd >= 0.0) || !(c->mass_sd_frac >= 0.0) ||
+        !(c->mass_sd_frac < 0.3) || !(c->rho_sd_frac < 0.3)) {
+        errf(err, "Monte Carlo: v_mean must be > 0, every spread >= 0, the mass and density "
+                  "fractions < 0.3");
+        return -1;
+    }
+    val = malloc(rows * c->samples * sizeof(double));
+    r->hist = calloc(rows * c->bins, sizeof(size_t));
+    if (val == NULL || r->hist == NULL) {
+        free(val);
+        osfg_mc_free(r);
+        errf(err, "Monte Carlo: out of memory for %zu samples", c->samples);
+        return -1;
+    }
+    for (k = 0; k < t->count; k++) {
+        s15[k] = pow(osfh_d_param(t->profile[k].s), 1.5);
+    }
+    r->members = nm;
+    r->bins = c->bins;
+    osfg_rng_seed(&g, c->seed);
+    for (i = 0; i < c->samples; i++) {
+        double v = clip(c->v_mean + c->v_sd * osfg_rng_normal(&g), vlo, vhi, &r->clipped);
+        double alt = c->alt_mean + c->alt_sd * osfg_rng_normal(&g);
+        double rho = clip(osfg_atmos_rho(alt) * (1.0 + c->rho_sd_frac * osfg_rng_normal(&g)),
+                          rlo, rhi, &r->clipped);
+        double gam = clip(fabs(c->gamma_sd * osfg_rng_normal(&g)), 0.0, ghi, &r->clipped);
+        double m = m0 * (1.0 + c->mass_sd_frac * osfg_rng_normal(&g));
+        double *row = val + acc * rows, fmax = 0.0;
+        osf_input in;
+        int ok = 1;
+        in.v_i_mps = osfh_speed(v);
+        in.rho_kgpm3 = osfh_density(rho);
+        in.gamma_from_vertical_rad = osfh_angle(gam);
+        for (j = 0; j < nm; j++) {
+            osf_profile_result pr;
+            uint32_t pk = (uint32_t)(osfg_rng_uniform(&g) * (double)t->count);
+            double f;
+            pk = pk < t->count ? pk : t->count - 1u;
+            r->profile_draws[pk]++;
+            if (osf_profile_at(t, pk, &in, osfh_ratio(rho * s15[pk] / m), &pr) != OSF_OK) {
+                ok = 0;
+                continue;
+            }
+            f = osfh_d_force(pr.f_max);
+            row[j] = f;
+            fmax = f > fmax ? f : fmax;
+        }
+        if (!ok) {
+            r->rejected++;
+            continue;
+        }
+        row[nm] = fmax;
+        acc++;
+    }
+    t1 = now_s();
+    r->accepted = acc;
+    if (acc == 0) {
+        free(val);
+        osfg_mc_free(r);
+        errf(err, "Monte Carlo: every sample was rejected (Z outside the computable range)");
+        return -1;
+    }
+    {
+        /* percentiles per row: transpose one row at a time into a scratch column */
+        double *col = malloc(acc * sizeof(double)), hi = 0.0, lo = HUGE_VAL;
+        if (col == NULL) {
+            free(val);
+            osfg_mc_free(r);
+            errf(err, "Monte Carlo: out of memory");
+            return -1;
+        }
+        for (i = 0; i < acc * rows; i++) {
+            hi = val[i] > hi ? val[i] : hi;
+            lo = val[i] < lo ? val[i] : lo;
+        }
+        r->h_lo = lo;
+        r->h_width = (hi - lo) / (double)c->bins;
+        for (j = 0; j < rows; j++) {
+            double sum = 0.0;
+            for (i = 0; i < acc; i++) {
+                double x = val[i * rows + j];
+                size_t b = r->h_width > 0.0 ? (size_t)((x - lo) / r->h_width) : 0;
+                col[i] = x;
+                sum += x;
+                r->hist[j * c->bins + (b < c->bins ? b : c->bins - 1)]++;
+            }
+            osfg_sort(col, acc);
+            for (k = 0; k < OSFG_MC_NPCT; k++) {
+                r->pct[j][k] = osfg_percentile_sorted(col, acc, osfg_mc_pct[k]);
+            }
+            r->mean[j] = sum / (double)acc;
+            r->min[j] = col[0];
+            r->max[j] = col[acc - 1];
+        }
+        free(col);
+    }
+    free(val);
+    r->seconds_sampling = t1 - t0;
+    r->seconds_total = now_s() - t0;
+    return 0;
+}
+
+int osfg_table_from_summary(const osfg_summary *s, size_t n, double mass_per_member,
+                            double v_lo, double v_hi, double r_lo, double r_hi, osf_table *t,
+                            char *err)
+{
+    osfh_table h;
+    uint8_t img[OSF_IMAGE_MAX_BYTES];
+    size_t j, len;
+    osf_diag d;
+    osf_status st;
+    if (n == 0 || n > OSF_MAX_PROFILES) {
+        errf(err, "table: %zu profiles, expected 1 to %d", n, OSF_MAX_PROFILES);
+        return -1;
+    }
+    osfh_table_defaults(&h);
+    snprintf(h.stage, sizeof(h.stage), "sim");
+    h.mass = mass_per_member;
+    h.v_i_min = v_lo;
+    h.v_i_max = v_hi;
+    h.rho_min = r_lo;
+    h.rho_max = r_hi;
+    for (j = 0; j < n; j++) {
+        osfh_drop dr;
+        osfh_recon rc;
+        osfh_profile *p = &h.p[j];
+        memset(&dr, 0, sizeof(dr));
+        memcpy(dr.test, s[j].test, OSF_NAME_LEN);
+        memcpy(dr.member, s[j].member, OSF_NAME_LEN);
+        dr.h = s[j].h;
+        dr.d_ref = s[j].d_ref;
+        dr.v_i = s[j].v_i;
+        dr.r_m = s[j].r_m;
+        dr.n_fill = s[j].n_fill;
+        dr.s = s[j].s;
+        dr.c_k = s[j].c_k;
+        dr.i_chute = s[j].i_eq15;
+        dr.s_fb = s[j].s_fb;
+        dr.i_fb = s[j].i_fb;
+        dr.cos_gamma = s[j].cos_gamma;
+        rc = osfh_reconstruct(&dr, OSFH_G_SI);
+        if (!rc.ok) {
+            errf(err, "table: %s %s: Eq. 13 has no real root (discriminant %g)", s[j].test,
+                 s[j].member, rc.disc);
+            return -1;
+        }
+        memcpy(p->test, s[j].test, OSF_NAME_LEN);
+        memcpy(p->member, s[j].member, OSF_NAME_LEN);
+        p->h = dr.h;
+        p->d_ref = dr.d_ref;
+        p->s = dr.s;
+        p->n_fill = dr.n_fill;
+        p->i_chute = dr.i_chute;
+        p->c_z = rc.c_z;
+        p->s_fb = dr.s_fb;
+        p->i_fb = dr.i_fb;
+        p->r_m_test = dr.r_m;
+        p->v_i_test = dr.v_i;
+        p->c_k_test = dr.c_k;
+        p->cos_gamma_test = dr.cos_gamma > 1.0 ? 1.0 : dr.cos_gamma;
+    }
+    h.count = (unsigned)n;
+    len = osfh_image_encode(&h, img, sizeof(img));
+    if (len == 0) {
+        errf(err, "table: image encoding failed");
+        return -1;
+    }
+    st = osf_table_load(img, len, t, &d);
+    if (st != OSF_OK) {
+        errf(err, "table: refused by the flight module: %s (field %s, profile %d)",
+             osf_status_name(st), osf_field_name(d.field), (int)d.profile);
+        return -1;
+    }
+    return 0;
+}
+
+int osfg_closed_loop(const osf_table *t, const osfg_sim_cfg *c, osfg_sim_result *res,
+                     osfg_cl_point *pts, char *err)
+{
+    size_t j;
+    osf_input in;
+    if (osfg_sim_run(c, res, NULL, err) != 0) {
+        return -1;
+    }
+    in.v_i_mps = osfh_speed(res->v_ls);
+    in.rho_kgpm3 = osfh_density(res->rho_ls);
+    in.gamma_from_vertical_rad = osfh_angle(res->gamma_ls);
+    for (j = 0; j < c->nmem; j++) {
+        osfg_cl_point *q = &pts[j];
+        osf_profile_result pr;
+        const osf_profile *p;
+        uint32_t k;
+        memset(q, 0, sizeof(*q));
+        q->profile = -1;
+        for (k = 0; k < t->count; k++) {
+            if (strcmp(t->profile[k].member, c->mem[j].name) == 0) {
+                q->profile = (int)k;
+                break;
+            }
+        }
+        if (q->profile < 0) {
+            errf(err, "closed loop: the table has no profile for member %s", c->mem[j].name);
+            return -1;
+        }
+        p = &t->profile[q->profile];
+        q->r_m = res->rho_ls * pow(osfh_d_param(p->s), 1.5) / (c->total_mass / (double)c->nmem);
+        q->r_m_test = osfh_d_param(p->r_m_test);
+        q->c_k_sim = res->m[j].c_k;
+        q->f_sim = res->m[j].f_max;
+        q->status = osf_profile_at(t, (uint32_t)q->profile, &in, osfh_ratio(q->r_m), &pr);
+        if (q->status == OSF_OK) {
+            q->z = osfh_d_ratio(pr.z);
+            q->c_k_pred = osfh_d_ratio(pr.c_k);
+            q->f_pred = osfh_d_force(pr.f_max);
+            q->flags = pr.flags;
+            q->error = q->f_pred / q->f_sim - 1.0;
+        }
     }
     return 0;
 }

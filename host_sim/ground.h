@@ -215,7 +215,72 @@ double osfg_percentile_sorted(const double *x, size_t n, double p);
 /** Sort doubles ascending. */
 void osfg_sort(double *x, size_t n);
 
+/* ------------------------------------------------------------------ Monte Carlo */
+/**
+ * Dispersions of one Monte Carlo run (SI). Per sample: V_i ~ N(v_mean, v_sd);
+ * altitude ~ N(alt_mean, alt_sd) -> 1976 density x (1 + N(0, rho_sd_frac)) (day-to-day
+ * deviation from the standard); gamma ~ |N(0, gamma_sd)| (from the vertical); mass per
+ * member ~ table mass x (1 + N(0, mass_sd_frac)); each member draws its opening profile
+ * uniformly from the table (drop-to-drop scatter of n_fill, I, C_z, S_fb). V_i, rho and
+ * gamma are clipped into the table's validated envelope (counted); a sample whose Z falls
+ * outside the computable range is rejected (counted).
+ */
+typedef struct {
+    size_t samples, members, bins;
+    uint64_t seed;
+    double v_mean, v_sd, alt_mean, alt_sd, rho_sd_frac, gamma_sd, mass_sd_frac;
+} osfg_mc_cfg;
+
+#define OSFG_MC_NPCT 4
+extern const double osfg_mc_pct[OSFG_MC_NPCT]; /* 50, 90, 99, 99.87 */
+
+typedef struct {
+    size_t members, accepted, rejected, clipped, bins;
+    /* rows 0..members-1: members; row members: cluster maximum */
+    double pct[OSFG_MAX_MEMBERS + 1][OSFG_MC_NPCT];
+    double mean[OSFG_MAX_MEMBERS + 1], min[OSFG_MAX_MEMBERS + 1], max[OSFG_MAX_MEMBERS + 1];
+    double h_lo, h_width;
+    size_t *hist;                       /* (members + 1) x bins counts */
+    size_t profile_draws[OSF_MAX_PROFILES];
+    double seconds_sampling, seconds_total;
+} osfg_mc_result;
+
+/** Run; r->hist is malloc'd (osfg_mc_free). Returns 0 or -1 with err. */
+int osfg_mc_run(const osf_table *t, const osfg_mc_cfg *c, osfg_mc_result *r, char *err);
+void osfg_mc_free(osfg_mc_result *r);
+
 /* ------------------------------------------------------------------ flight table */
+/**
+ * Build and load a table in process from SI summaries (what osf-tablegen does from the
+ * CSV, without the reliability filter): Eq. 13 per member via the host library, image
+ * encoded and loaded by the flight module. Envelope: V_i [v_lo, v_hi], rho [r_lo, r_hi],
+ * gamma [0, pi/2]. Returns 0 or -1 with err (no root, or the load's status).
+ */
+int osfg_table_from_summary(const osfg_summary *s, size_t n, double mass_per_member,
+                            double v_lo, double v_hi, double r_lo, double r_hi, osf_table *t,
+                            char *err);
+
+/** One member of one closed-loop run: the flight module at the sim's line stretch. */
+typedef struct {
+    int profile;              /* table profile of the member (same member name) */
+    osf_status status;        /* osf_profile_at's */
+    double r_m, r_m_test;     /* Eq. 2 with the run's mass per member and the table's S */
+    double z, c_k_pred, f_pred;
+    uint32_t flags;
+    double c_k_sim, f_sim;    /* the simulator's peak riser load and its C_k */
+    double error;             /* f_pred / f_sim - 1 */
+} osfg_cl_point;
+
+/**
+ * Simulate the drop of c and predict every member's peak with the flight module at
+ * line stretch (V, rho, gamma of the sim; R_m = rho S^1.5 / (M_total / N) with the
+ * table's S, through osf_profile_at so that a mass other than the table's can be
+ * flown). pts has c->nmem entries. Returns 0, or -1 (sim failure, member without
+ * profile) with err; a flight-module refusal is reported per point in status.
+ */
+int osfg_closed_loop(const osf_table *t, const osfg_sim_cfg *c, osfg_sim_result *res,
+                     osfg_cl_point *pts, char *err);
+
 /** Read and load a table image file; on failure err names the status (and field). */
 int osfg_table_read(const char *path, osf_table *t, char *err);
 

@@ -228,6 +228,7 @@ static int sweep(const options *op, const osfg_sim_cfg *base)
     memset(bmax, 0, sizeof(bmax));
     memset(bsum, 0, sizeof(bsum));
     memset(bcnt, 0, sizeof(bcnt));
+    double lo_bad[2] = {0.0, 0.0}, hi_bad[2] = {INFINITY, INFINITY}, rlo = INFINITY, rhi = 0.0;
     if (t == NULL || osfg_table_read(op->table, t, err) != 0) {
         fprintf(stderr, "osf-sim: %s\n", t ? err : "out of memory");
         free(t);
@@ -253,55 +254,53 @@ static int sweep(const options *op, const osfg_sim_cfg *base)
             for (im = 0; im < op->nm; im++) {
                 osfg_sim_cfg c = *base;
                 osfg_sim_result r;
-                osf_result pr;
-                osf_status st = OSF_OK;
+                osfg_cl_point pt[OSFG_MAX_MEMBERS];
                 c.alt0 = op->alt[ia];
                 c.v0 = base->v0 * op->vx[iv];
                 c.total_mass = base->total_mass * op->mx[im];
                 runs++;
-                if (osfg_sim_run(&c, &r, NULL, err) != 0) {
+                if (osfg_closed_loop(t, &c, &r, pt, err) != 0) {
                     fprintf(stderr, "osf-sim: sweep alt %g v %g mass %g: %s\n", c.alt0, c.v0,
                             c.total_mass, err);
                     fails++;
                     continue;
                 }
                 for (j = 0; j < c.nmem; j++) {
-                    const osfg_sim_truth *m = &r.m[j];
-                    int k = profile_of(t, c.mem[j].name);
-                    const osf_profile *p = &t->profile[k];
-                    /* Eq. 2 as the flight module forms it (rho S^1.5 / m, S of the table)
-                     * but with this run's mass per member: osf_profile_at takes R_m */
-                    double rm = r.rho_ls * pow(osfh_d_param(p->s), 1.5) /
-                                (c.total_mass / (double)c.nmem);
-                    double rmt = osfh_d_param(p->r_m_test), ratio = rm / rmt;
-                    osf_input in;
-                    in.v_i_mps = osfh_speed(r.v_ls);
-                    in.rho_kgpm3 = osfh_density(r.rho_ls);
-                    in.gamma_from_vertical_rad = osfh_angle(r.gamma_ls);
-                    st = osf_profile_at(t, (uint32_t)k, &in, osfh_ratio(rm), &pr.profile[k]);
+                    const osfg_cl_point *q = &pt[j];
+                    double ratio = q->r_m / q->r_m_test;
+                    size_t b = 0;
                     fprintf(fo.f, "%s,%.1f,%.3f,%.1f,%.6g,%.4f,%s,%d,%.6g,%.6g,%.5g,", op->stage,
-                            c.alt0, c.v0, c.total_mass, r.rho_ls, r.gamma_ls, c.mem[j].name, k,
-                            rm, rmt, ratio);
-                    if (st != OSF_OK) {
-                        fprintf(fo.f, ",,%.6g,,%.6g,,,%s\n", m->c_k, m->f_max,
-                                osf_status_name(st));
+                            c.alt0, c.v0, c.total_mass, r.rho_ls, r.gamma_ls, c.mem[j].name,
+                            q->profile, q->r_m, q->r_m_test, ratio);
+                    if (q->status != OSF_OK) {
+                        fprintf(fo.f, ",,%.6g,,%.6g,,,%s\n", q->c_k_sim, q->f_sim,
+                                osf_status_name(q->status));
                         continue;
                     }
-                    {
-                        const osf_profile_result *q = &pr.profile[k];
-                        double fp = osfh_d_force(q->f_max), e = fp / m->f_max - 1.0;
-                        /* C_k of the flight module referred to V_ls; the sim's to its V_i */
-                        size_t b = 0;
-                        fprintf(fo.f, "%.6g,%u,%.6g,%.6g,%.6g,%.6g,%.6g,ok\n",
-                                osfh_d_ratio(q->z), (unsigned)q->flags, m->c_k,
-                                osfh_d_ratio(q->c_k), m->f_max, fp, e);
-                        while (b < NB - 1 && ratio >= edge[b]) {
-                            b++;
-                        }
-                        bcnt[iv][b]++;
-                        bsum[iv][b] += e;
-                        bmax[iv][b] = fabs(e) > bmax[iv][b] ? fabs(e) : bmax[iv][b];
+                    fprintf(fo.f, "%.6g,%u,%.6g,%.6g,%.6g,%.6g,%.6g,ok\n", q->z,
+                            (unsigned)q->flags, q->c_k_sim, q->c_k_pred, q->f_sim, q->f_pred,
+                            q->error);
+                    while (b < NB - 1 && ratio >= edge[b]) {
+                        b++;
                     }
+                    if (op->vx[iv] == 1.0) {
+                        /* band around the test point where the error stays small */
+                        size_t lv;
+                        for (lv = 0; lv < 2; lv++) {
+                            double lim = lv == 0 ? 0.05 : 0.10;
+                            if (fabs(q->error) > lim && ratio < 1.0 && ratio > lo_bad[lv]) {
+                                lo_bad[lv] = ratio;
+                            }
+                            if (fabs(q->error) > lim && ratio > 1.0 && ratio < hi_bad[lv]) {
+                                hi_bad[lv] = ratio;
+                            }
+                        }
+                        rlo = ratio < rlo ? ratio : rlo;
+                        rhi = ratio > rhi ? ratio : rhi;
+                    }
+                    bcnt[iv][b]++;
+                    bsum[iv][b] += q->error;
+                    bmax[iv][b] = fabs(q->error) > bmax[iv][b] ? fabs(q->error) : bmax[iv][b];
                 }
             }
         }
@@ -336,6 +335,19 @@ static int sweep(const options *op, const osfg_sim_cfg *base)
             }
         }
         printf("\n");
+    }
+    if (rhi > 0.0) {
+        size_t lv;
+        printf("at V_ls = V_test (sampled R_m / R_m,test %.3g..%.3g):\n", rlo, rhi);
+        for (lv = 0; lv < 2; lv++) {
+            int holds = lo_bad[lv] < 0.5 && hi_bad[lv] > 2.0;
+            printf("  |error| <= %2.0f %% for every member when %.3g < R_m/R_m,test < %.3g "
+                   "(a factor %.2f range): the factor-2 claim %s at this tolerance\n",
+                   lv == 0 ? 5.0 : 10.0, lo_bad[lv] > 0.0 ? lo_bad[lv] : rlo,
+                   isinf(hi_bad[lv]) ? rhi : hi_bad[lv],
+                   (isinf(hi_bad[lv]) ? rhi : hi_bad[lv]) / (lo_bad[lv] > 0.0 ? lo_bad[lv] : rlo),
+                   holds ? "HOLDS" : "DOES NOT HOLD");
+        }
     }
     free(t);
     return fails ? 4 : 0;

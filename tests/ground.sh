@@ -24,9 +24,8 @@ run() {
 }
 run test_ground_atmos "$tbin/test_ground_atmos"
 run test_ground_trace "$tbin/test_ground_trace" "$scratch"
-for t in "$tbin"/test_ground_closed "$tbin"/test_ground_mc; do
-    [ -x "$t" ] && run "$(basename "$t")" "$t" "$scratch" "$sbin"
-done
+run test_ground_closed "$tbin/test_ground_closed"
+run test_ground_mc "$tbin/test_ground_mc"
 run test_ground_cli sh tests/test_ground_cli.sh "$sbin" "$scratch/cli"
 echo "$pass $fail" >> "$summary"
 echo "[ground] suites: $pass passed, $fail failed"

@@ -67,5 +67,25 @@ check '[ $? -eq 2 ]' "missing --out refused"
 echo keep > "$d/keep.csv"
 "$bin/osf-trace" --trace "$d/bad_short.csv" --meta "$d/mm.csv" --units us --out "$d/keep.csv" 2>/dev/null
 check '[ "$(cat "$d/keep.csv")" = keep ]' "failed run leaves the old output intact"
+# 4. osf-curves and osf-mc on the table of step 1
+"$bin/osf-curves" --table "$d/m.osft" --r-m-min 1e-3 --n 20 --out "$d/c.dat" --points-out "$d/p.dat" > "$d/curves.out" 2>&1
+check '[ $? -eq 0 ]' "osf-curves: $(cat "$d/curves.out")"
+check '[ $(grep -c "^r_m " "$d/c.dat") -eq 3 ] && [ $(grep -c "^[0-9]" "$d/c.dat") -eq 60 ]' \
+    "one 20-point curve per profile"
+check 'awk "/^[0-9]/ { if (\$1 < 0.00099 || \$1 > 0.10001) exit 1 }" "$d/c.dat"' "curves cut off at R_m = 0.1"
+check 'grep -q "max relative difference [0-9.]*e-1[0-9]" "$d/curves.out"' \
+    "flight module and ground Eqs. 8-10 agree along the curves: $(cat "$d/curves.out")"
+"$bin/osf-curves" --table "$d/m.osft" --sensitivity NOPE:SN1 --out "$d/s.dat" 2> "$d/s.err"
+check '[ $? -eq 2 ] && grep -q "no such TEST:MEMBER" "$d/s.err" && [ ! -e "$d/s.dat" ]' "unknown sensitivity profile refused"
+"$bin/osf-mc" --table "$d/m.osft" --members 3 --v-mean 83 --alt 3000 --samples 20000 --seed 5 \
+    --out "$d/mc1.csv" --hist "$d/h1.csv" > /dev/null
+"$bin/osf-mc" --table "$d/m.osft" --members 3 --v-mean 83 --alt 3000 --samples 20000 --seed 5 \
+    --out "$d/mc2.csv" > /dev/null
+check 'cmp -s "$d/mc1.csv" "$d/mc2.csv"' "osf-mc: same seed, same percentiles"
+check '[ $(wc -l < "$d/mc1.csv") -eq 5 ] && [ $(wc -l < "$d/h1.csv") -eq 121 ]' "percentile rows and histogram bins"
+"$bin/osf-mc" --table "$d/m.osft" --members 0 --v-mean 83 --alt 3000 2> "$d/mc.err"
+check '[ $? -eq 2 ] && grep -q "members" "$d/mc.err"' "osf-mc: 0 members refused"
+"$bin/osf-mc" --table "$d/missing.osft" --members 3 --v-mean 83 --alt 3000 2> "$d/mc.err"
+check '[ $? -eq 2 ] && grep -q "missing.osft" "$d/mc.err"' "osf-mc: missing table named"
 echo "test_ground_cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -411,6 +411,59 @@ static void test_preset_round_trip(void)
     OSF_CHECK(osfg_sim_preset(&c, "nope") != 0, "unknown preset refused");
 }
 
+/* Measurement noise: 0.5 % of the peak load, Gaussian, on every riser channel; with the
+ * moving average (--smooth 15, 15 ms) the analysis must stay close to the clean result. */
+static void test_noisy_trace(void)
+{
+    osfg_sim_cfg c;
+    osfg_sim_result r;
+    osfg_trace tr;
+    osfg_meta meta[OSFG_MAX_MEMBERS];
+    osfg_summary s[OSFG_MAX_MEMBERS];
+    osfg_analysis_opts o;
+    osfg_rng g;
+    char err[OSFG_ERR_LEN];
+    size_t i, j;
+    const char *stage[2] = {"mains", "drogues"};
+    size_t k;
+    for (k = 0; k < 2; k++) {
+        OSF_CHECK(osfg_sim_preset(&c, stage[k]) == 0 && osfg_sim_run(&c, &r, &tr, err) == 0,
+                  "sim: %s", err);
+        osfg_rng_seed(&g, 99);
+        for (j = 0; j < c.nmem; j++) {
+            for (i = 0; i < tr.n; i++) {
+                tr.f[j][i] += 0.005 * r.m[j].f_max * osfg_rng_normal(&g);
+            }
+        }
+        memset(meta, 0, sizeof(meta));
+        for (j = 0; j < c.nmem; j++) {
+            memcpy(meta[j].test, c.test, OSF_NAME_LEN);
+            memcpy(meta[j].member, c.mem[j].name, OSF_NAME_LEN);
+            meta[j].d_0 = c.mem[j].d_0;
+            meta[j].reefing_ratio = c.mem[j].reefing_ratio;
+            meta[j].h = c.mem[j].h;
+            meta[j].total_mass = c.total_mass;
+        }
+        osfg_analysis_defaults(&o);
+        o.smooth = 15;
+        OSF_CHECK(osfg_trace_analyze(&tr, meta, c.nmem, &o, "noisy", s, err) == 0, "%s", err);
+        for (j = 0; j < c.nmem; j++) {
+            printf("measured noisy %s %s: t_i %+.1f ms, n_fill %+.2f %%, C_k %+.2f %%, I15 %+.2f %% "
+                   "(vs the simulator's record)\n", stage[k], c.mem[j].name,
+                   1e3 * (s[j].t_i - r.m[j].t_i), 100.0 * (s[j].n_fill / r.m[j].n_fill - 1.0),
+                   100.0 * (s[j].c_k / r.m[j].c_k - 1.0),
+                   100.0 * (s[j].i_eq15 / r.m[j].i_eq15 - 1.0));
+            /* stated: t_i within 10 ms, n_fill 3 %, C_k 4 % (noise on the peak sample plus
+             * the 1.8 % inertia bias), I Eq. 15 7 % */
+            OSF_CHECK_NEAR(s[j].t_i, r.m[j].t_i, 0.010, "noisy t_i");
+            OSF_CHECK_NEAR(s[j].n_fill / r.m[j].n_fill, 1.0, 0.03, "noisy n_fill");
+            OSF_CHECK_NEAR(s[j].c_k / r.m[j].c_k, 1.0, 0.04, "noisy C_k");
+            OSF_CHECK_NEAR(s[j].i_eq15 / r.m[j].i_eq15, 1.0, 0.07, "noisy I Eq. 15");
+        }
+        osfg_trace_free(&tr);
+    }
+}
+
 /* ------------------------------------------------------------ random numbers */
 
 static void test_rng(void)
@@ -450,6 +503,7 @@ int main(int argc, char **argv)
     test_errors();
     test_analytic_round_trip();
     test_preset_round_trip();
+    test_noisy_trace();
     test_rng();
     return osf_test_end("test_ground_trace");
 }
