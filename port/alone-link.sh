@@ -20,7 +20,6 @@ if $cc $arch -nostdlib -nostartfiles -Wl,--entry=osf_predict -Wl,--gc-sections $
     echo alone > "$out"
     exit 0
 fi
-nm=${cc%gcc}nm
 undef=$(grep -o "undefined reference to \`[^']*'" "$out.$$.err" | sed "s/.*\`//; s/'//" | sort -u)
 rm -f "$out.$$.err" "$elf"
 [ -n "$undef" ] || { echo "[$key] FAIL: fsw does not link alone, and not for a missing symbol"; exit 1; }

@@ -8,8 +8,9 @@
 #   make bench                            prints <target>.<kind>.<metric> <value> lines
 #
 # Instruction counts are exact: QEMU -singlestep -d exec,nochain logs one line per executed
-# instruction; port/insn-count.awk counts those inside the module's code (from the link map)
-# between marks of tests/target/bench_target.c. Stack: gcc -fcallgraph-info=su with
+# instruction; port/insn-count.awk counts those inside the module's code and the libgcc
+# helpers it calls (address ranges from the link map) between marks of
+# tests/target/bench_target.c, on the bare-metal targets. Stack: gcc -fcallgraph-info=su with
 # port/stack.awk over the call graph, cross-checked by painting the stack on the target.
 
 PORT_TARGETS := cortex-m4f cortex-m3 rv32imac ppc-be
@@ -49,10 +50,6 @@ PT_RUN_cortex-m4f := qemu-system-arm -M mps2-an386 $(QEMU_SEMI) -kernel
 PT_RUN_cortex-m3  := qemu-system-arm -M mps2-an385 $(QEMU_SEMI) -kernel
 PT_RUN_rv32imac   := qemu-system-riscv32 -M virt -bios none $(QEMU_SEMI) -kernel
 PT_RUN_ppc-be     := qemu-ppc
-# trace-counted targets (the budgets' instruction counts)
-PT_TRACE_cortex-m4f := 1
-PT_TRACE_cortex-m3  := 1
-PT_TRACE_rv32imac   := 1
 # under -icount shift=0 the port hook counts instructions: mcycle one per instruction,
 # the MPS2 SysTick (25 MHz, 1 ns per instruction) one per 40; it cross-checks the trace
 PT_TICK_rv32imac   := 1
@@ -203,7 +200,7 @@ port-profile: $(TB)/bench.elf $(TB)/bench.ranges
 .PHONY: port-profile
 
 PORT_BENCH_IN := $(TB)/static.txt $(if $(PALONE),$(TB)/alone.txt) $(TB)/bench.out \
-                 $(if $(PT_TRACE_$(TARGET)),$(TB)/bench.counts)
+                 $(if $(PT_BARE_$(TARGET)),$(TB)/bench.counts)
 $(TB)/bench.txt: $(PORT_BENCH_IN) port/bench-metrics.awk
 	awk -v k=$(PKEY) -v tick=$(PT_TICK_$(TARGET)) -f port/bench-metrics.awk $(PORT_BENCH_IN) > $@.$$$$.tmp && mv $@.$$$$.tmp $@
 
@@ -232,7 +229,6 @@ port-bench-$(1)-$(2): $(PORT_DATA)/target_tables.c
 	@cat build/$(1)-$(2)/bench.txt
 .PHONY: port-test-$(1)-$(2) port-bench-$(1)-$(2)
 endef
-PORT_PAIRS := $(foreach p,$(PORT_MATRIX),$(subst :, ,$(p)))
 $(foreach p,$(PORT_MATRIX),$(eval $(call PORT_PAIR_RULES,$(word 1,$(subst :, ,$(p))),$(word 2,$(subst :, ,$(p))))))
 PORT_PAIR_NAMES := $(foreach p,$(PORT_MATRIX),$(subst :,-,$(p)))
 
