@@ -254,6 +254,11 @@ void osf__fxw_bits(osf_fxw *r, uint64_t bits)
     *r = fxw_from_f64(bits);
 }
 
+void osf__fxw_field(osf_fxw *r, const uint8_t *f64, uint32_t i)
+{
+    *r = fxw_from_f64(osf__rd_u64(f64 + 8u * i));
+}
+
 void osf__fxw_q(osf_fxw *r, int64_t v, uint32_t q)
 {
     *r = fxw_from_q(v, q);

@@ -2,10 +2,12 @@
  * osf_fixed.h - private to fsw/, fixed kind only: Q formats, the range table, the
  * validator limits derived from it, and the integer helpers.
  *
- * Notation: "Qn" = signed integer holding round(x * 2^n). Storage is int32 except
- * osf_force (int64 Q30); every product is formed in 64 bits and narrowed with explicit
- * round-to-nearest (half away from zero, on the magnitude: no right shift of a
- * negative number, no signed overflow). Table decode is correctly rounded (ties to even).
+ * Notation: "Qn" = integer holding round(x * 2^n); i32/i64 signed, u32/u64 unsigned.
+ * Storage is int32 except osf_force and the read-only table parameters (int64); every
+ * product is formed in 64 bits (96 for the F_max chain) and narrowed with explicit
+ * round-to-nearest (ties toward +inf, computed on a biased unsigned value: no right shift
+ * of a negative number, no signed overflow). Table decode is correctly rounded (ties to
+ * even).
  *
  * RANGE TABLE - every quantity and intermediate of the fixed kind, min/max over what the
  * validator accepts (absolute limits of osf_config.h, narrowed by the fixed-only limits
@@ -45,11 +47,11 @@
  *  k_ck                         i32 Q28    0.01 *     5          1.6
  *  k_f = S / 2                  i32 Q21    0.05       1000       1.024
  *  ---- per call, osf_predict ----------------------------------------------------------
- *  V2 = V_i^2                   i64 Q44    25         1.6e5      3.28  (exact)
- *  qv = rho V_i^2               i64 Q44    0.25       2.56e5     2.05
- *  qs = qv k_f                  i64 Q34    0.0125     2.56e8     2.10
+ *  V2 = V_i^2                   u64 Q44    25         1.6e5      3.28  (exact; vs 2^63)
+ *  qv = rho V_i^2               u64 Q44    0.25       2.56e5     2.05
+ *  qs = qv k_f                  u64 Q34    0.0125     2.56e8     2.10
  *  C_k (for F_max)              u32 Q27    1.0e-3     23.13      1.38  (from the Q56 C_k)
- *  F_max = qs C_k               i64 Q30    1.27e-5    5.92e9     1.45
+ *  F_max = qs C_k               u64 -> i64 Q30  1.27e-5  5.92e9   1.45
  *  F sum (mean): sum(F >> 10)   u64 Q20    0          1024 x 5.92e9  2.9 (1024 profiles)
  *  rho1 = rho / rho_ref         i32 Q31    0.0031     <1         1     (= rho << rho_shift,
  *                                                                  exact, no division)
@@ -236,6 +238,7 @@ osf_fxd osf__fx_decode(uint64_t bits, uint32_t q, int64_t *out);
 
 /* The operations, by pointer; r may be one of the operands. */
 void osf__fxw_bits(osf_fxw *r, uint64_t bits);           /* a finite binary64, exact */
+void osf__fxw_field(osf_fxw *r, const uint8_t *f64, uint32_t i); /* the i-th LE binary64 at f64 */
 void osf__fxw_q(osf_fxw *r, int64_t v, uint32_t q);      /* v / 2^q, exact */
 void osf__fxw_mul(osf_fxw *r, const osf_fxw *a, const osf_fxw *b);
 void osf__fxw_div(osf_fxw *r, const osf_fxw *a, const osf_fxw *b); /* b != 0 */

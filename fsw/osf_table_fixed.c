@@ -85,11 +85,6 @@ static int32_t field_q(const uint8_t *f64, uint32_t i, uint32_t q)
     return (int32_t)v;
 }
 
-/* Wide value of field i of a block of binary64 fields (already checked finite). */
-static void wide(osf_fxw *r, const uint8_t *f64, uint32_t i)
-{
-    osf__fxw_bits(r, osf__rd_u64(f64 + 8u * i));
-}
 
 /* A precomputed field agrees with its value from the sources (2^-30 relative). */
 static bool close_rel(const osf_fxw *a, const osf_fxw *b)
@@ -143,8 +138,8 @@ osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *
     t->gamma_max = field_q(f64, 12u, OSF_Q_ANGLE);
     {
         osf_fxw a, b;
-        wide(&a, f64, 1u);
-        wide(&b, f64, 2u);
+        osf__fxw_field(&a, f64, 1u);
+        osf__fxw_field(&b, f64, 2u);
         osf__fxw_mul(&a, &a, &b);
         osf__fxw_q(&b, 1, 0u);
         if (!close_rel(&a, &b)) {
@@ -202,38 +197,38 @@ static void store(osf_profile *p, uint32_t i, osf_param v)
 static osf_field derived_ok(const uint8_t *f64)
 {
     osf_fxw s, sq, x, y, z;
-    wide(&s, f64, PS);
-    wide(&sq, f64, PSQRT_S);
+    osf__fxw_field(&s, f64, PS);
+    osf__fxw_field(&sq, f64, PSQRT_S);
     osf__fxw_mul(&x, &sq, &sq);
     if (!close_rel(&x, &s)) {
         return OSF_FIELD_SQRT_S;
     }
     osf__fxw_mul(&x, &s, &sq);
-    wide(&y, f64, PS_1P5);
+    osf__fxw_field(&y, f64, PS_1P5);
     if (!close_rel(&y, &x)) {
         return OSF_FIELD_S_1P5;
     }
-    wide(&x, f64, PH);
-    wide(&y, f64, PN_FILL);
+    osf__fxw_field(&x, f64, PH);
+    osf__fxw_field(&y, f64, PN_FILL);
     osf__fxw_mul(&x, &x, &y);
-    wide(&y, f64, PHN);
+    osf__fxw_field(&y, f64, PHN);
     if (!close_rel(&y, &x)) {
         return OSF_FIELD_HN;
     }
     /* (2 sqrt(S) / D_ref - S_fb I_fb / S) C_z / I_chute */
-    wide(&y, f64, PD_REF);
+    osf__fxw_field(&y, f64, PD_REF);
     osf__fxw_div(&x, &sq, &y);
     x.e += 1; /* x 2, exact (sqrt_s > 0) */
-    wide(&y, f64, PS_FB);
-    wide(&z, f64, PI_FB);
+    osf__fxw_field(&y, f64, PS_FB);
+    osf__fxw_field(&z, f64, PI_FB);
     osf__fxw_mul(&y, &y, &z);
     osf__fxw_div(&y, &y, &s);
     osf__fxw_sub(&x, &x, &y);
-    wide(&y, f64, PC_Z);
+    osf__fxw_field(&y, f64, PC_Z);
     osf__fxw_mul(&x, &x, &y);
-    wide(&y, f64, PI_CHUTE);
+    osf__fxw_field(&y, f64, PI_CHUTE);
     osf__fxw_div(&x, &x, &y);
-    wide(&y, f64, PCK_PRE);
+    osf__fxw_field(&y, f64, PCK_PRE);
     return close_rel(&y, &x) ? OSF_FIELD_NONE : OSF_FIELD_CK_PREFACTOR;
 }
 
@@ -250,17 +245,17 @@ static osf_status kernel(const uint8_t *hdr_f64, const uint8_t *f64, const osf_t
                          osf_profile *p, osf_field *bad)
 {
     osf_fxw hn, x, y, kz, krm, kzr;
-    wide(&hn, f64, PHN);
-    wide(&y, f64, PC_Z);
+    osf__fxw_field(&hn, f64, PHN);
+    osf__fxw_field(&y, f64, PC_Z);
     osf__fxw_mul(&kz, &hn, &y); /* k_zc */
     if (!narrow(&kz, OSF_Q_K_ZC, &p->k_zc) || p->k_zc > OSF_FX_K_ZC_MAX) {
         *bad = OSF_FIELD_HN;
         return OSF_E_FIELD_RANGE;
     }
-    wide(&x, f64, PS_1P5);
-    wide(&y, hdr_f64, HINV_MASS);
+    osf__fxw_field(&x, f64, PS_1P5);
+    osf__fxw_field(&y, hdr_f64, HINV_MASS);
     osf__fxw_mul(&krm, &x, &y);
-    wide(&y, hdr_f64, HRHO_MAX);
+    osf__fxw_field(&y, hdr_f64, HRHO_MAX);
     osf__fxw_mul(&krm, &krm, &y);  /* R_m at rho_max */
     osf__fxw_mul(&kzr, &kz, &krm); /* its C_z term of Z */
     if (above(&krm, OSF_FX_R_M_MAX, OSF_Q_RATIO) || above(&kzr, OSF_FX_K_ZR1_MAX, OSF_Q_RATIO)) {
@@ -268,16 +263,16 @@ static osf_status kernel(const uint8_t *hdr_f64, const uint8_t *f64, const osf_t
     }
 
     /* k_zg1 = H n_fill g D_ref / v_i_min^2 (kz from here on) */
-    wide(&x, hdr_f64, HG);
+    osf__fxw_field(&x, hdr_f64, HG);
     osf__fxw_mul(&kz, &hn, &x);
-    wide(&x, f64, PD_REF);
+    osf__fxw_field(&x, f64, PD_REF);
     osf__fxw_mul(&kz, &kz, &x);
-    wide(&x, hdr_f64, HV_MIN);
+    osf__fxw_field(&x, hdr_f64, HV_MIN);
     osf__fxw_mul(&y, &x, &x);
     osf__fxw_div(&kz, &kz, &y);
 
     /* envelope corners */
-    wide(&y, hdr_f64, HV_MAX);
+    osf__fxw_field(&y, hdr_f64, HV_MAX);
     osf__fxw_div(&x, &x, &y); /* v_i_min / v_i_max */
     osf__fxw_mul(&x, &x, &x);
     osf__fxw_mul(&x, &x, &kz);
@@ -287,8 +282,8 @@ static osf_status kernel(const uint8_t *hdr_f64, const uint8_t *f64, const osf_t
     if (above(&x, OSF_FX_Z_HARD_MAX, OSF_Q_RATIO)) {
         return OSF_E_ENVELOPE_Z;
     }
-    wide(&x, hdr_f64, HRHO_MIN);
-    wide(&y, hdr_f64, HRHO_MAX);
+    osf__fxw_field(&x, hdr_f64, HRHO_MIN);
+    osf__fxw_field(&y, hdr_f64, HRHO_MAX);
     osf__fxw_div(&x, &x, &y);
     osf__fxw_mul(&x, &x, &kzr);
     osf__fxw_sub(&x, &x, &kz);
@@ -299,13 +294,13 @@ static osf_status kernel(const uint8_t *hdr_f64, const uint8_t *f64, const osf_t
 
     /* R_m and A at rho_ref = 2^(1 - rho_shift): x rho_ref / rho_max (<= 2) */
     osf__fxw_q(&x, 2, t->rho_shift);
-    wide(&y, hdr_f64, HRHO_MAX);
+    osf__fxw_field(&y, hdr_f64, HRHO_MAX);
     osf__fxw_div(&x, &x, &y);
     osf__fxw_mul(&krm, &krm, &x);
     osf__fxw_mul(&kzr, &kzr, &x);
     /* k_ck in [0.01, 5] and k_f = S / 2 in [0.05, 1000]: one rounding from binary64 */
-    wide(&x, f64, PCK_PRE);
-    wide(&y, f64, PS);
+    osf__fxw_field(&x, f64, PCK_PRE);
+    osf__fxw_field(&y, f64, PS);
     y.e -= 1; /* S / 2, exact */
     if (!narrow(&krm, OSF_FXQ_K_RM1, &p->k_rm1) || !narrow(&kzr, OSF_FXQ_K_ZR1, &p->k_zr1) ||
         !narrow(&x, OSF_Q_K_CK, &p->k_ck) || !narrow(&y, OSF_Q_K_F, &p->k_f)) {
