@@ -61,7 +61,8 @@ int32_t osf__fx_cos_q30(int32_t x_q30)
     return (int32_t)c;
 }
 
-/* Public cosine: Q30 angle in, Q26 ratio out (rounded). */
+/* Public cosine. Scaling and overflow: Q30 angle in (any int32: clamped to [0, pi/2]),
+ * the Q30 cosine in [0, 2^30] rounded to Q26 (cannot overflow). */
 osf_ratio osf_cos(osf_angle x)
 {
     return (osf_ratio)osf__fx_rnd(osf__fx_cos_q30(x), OSF_FXQ_UNIT - OSF_Q_RATIO);
@@ -103,8 +104,8 @@ static call_terms terms(const osf_table *t, const osf_input *in)
     call_terms c;
     uint32_t v = (uint32_t)in->v_i_mps;                          /* Q22, > 0 */
     uint64_t v2 = (uint64_t)v * (uint64_t)v;                     /* Q44 */
-    int32_t r = osf__fx_div_q30((uint32_t)t->v_i_min, v);
-    int32_t r2 = (int32_t)osf__fx_mul(r, r, OSF_FXQ_UNIT);
+    int32_t r = osf__fx_div_q30((uint32_t)t->v_i_min, v);      /* Q30 */
+    int32_t r2 = (int32_t)osf__fx_mul(r, r, OSF_FXQ_UNIT);       /* Q30 */
     c.qv = osf__fx_mulu(v2, (uint32_t)in->rho_kgpm3, OSF_Q_DENSITY);
     c.rho1 = (int32_t)((uint32_t)in->rho_kgpm3 << t->rho_shift);
     c.u1 = (int32_t)osf__fx_mul(r2, osf__fx_cos_q30(in->gamma_from_vertical_rad), OSF_FXQ_UNIT);
@@ -119,7 +120,7 @@ static call_terms terms(const osf_table *t, const osf_input *in)
  */
 static int32_t j_of_z(int32_t z)
 {
-    int32_t p;
+    int32_t p; /* Horner partial, Q28 */
     if (z < 0) {
         return OSF_FX_ONE_Q28 - (int32_t)osf__fx_mul(OSF_FX_J1, z, OSF_Q_RATIO);
     }
@@ -153,6 +154,7 @@ static inline void eval(const osf_table *t, const osf_profile *p, const call_ter
     int32_t j = j_of_z(z); /* Q28, > 0 */
     int64_t ck56 = (int64_t)p->k_ck * (int64_t)j;
     uint32_t ck27 = (uint32_t)osf__fx_rnd(ck56, OSF_Q_K_CK + OSF_FXQ_J - OSF_FXQ_CK_F);
+    /* qs = qv k_f, Q34 */
     uint64_t qs = osf__fx_mulu(c->qv, (uint32_t)p->k_f, OSF_FXQ_V2 + OSF_Q_K_F - OSF_FXQ_QS);
     out->r_m = r_m;
     out->z = z;
@@ -221,6 +223,13 @@ static int64_t mean_of(uint64_t hi, uint32_t lo, uint32_t n)
     return (int64_t)((q << 10) + ((rem << 10) + lo + n / 2u) / n);
 }
 
+/*
+ * Scaling and overflow, per profile (range table): R_m = k_rm1 rho1 is Q57 in int64 (<= 10,
+ * headroom 6.4) rounded to Q26; A = k_zr1 rho1 (Q25 x Q31) and B = k_zg1 u1 (Q26 x Q30) are
+ * exact Q56 products (<= 16 and <= 18; the difference within [-18, 16], headroom 7.1),
+ * Z = A - B rounded to Q26; the envelope keeps F_max (< 2^63) in uint64 and the mean's
+ * sums as described at mean_of.
+ */
 osf_status osf_predict(const osf_table *table, const osf_input *input, osf_result *result)
 {
     osf_status st;
@@ -244,10 +253,10 @@ osf_status osf_predict(const osf_table *table, const osf_input *input, osf_resul
         osf_profile_result *r = &result->profile[i];
         /* Eq. 2 (Q57 -> Q26) and Eq. 10 in Q56: A = k_zr1 rho1 (<= 16), B = k_zg1 u1 (<= 18) */
         int32_t r_m = (int32_t)osf__fx_mul(p->k_rm1, c.rho1, OSF_FXQ_K_RM1 + OSF_FXQ_RHO1 -
-                                                                 OSF_Q_RATIO);
-        int64_t a = (int64_t)p->k_zr1 * (int64_t)c.rho1;
-        int64_t b = (int64_t)p->k_zg1 * (int64_t)c.u1;
-        int32_t z = (int32_t)osf__fx_rnd(a - b, OSF_FXQ_Z56 - OSF_Q_RATIO);
+                                                                 OSF_Q_RATIO); /* Q26 */
+        int64_t a = (int64_t)p->k_zr1 * (int64_t)c.rho1;                   /* Q56 */
+        int64_t b = (int64_t)p->k_zg1 * (int64_t)c.u1;                     /* Q56 */
+        int32_t z = (int32_t)osf__fx_rnd(a - b, OSF_FXQ_Z56 - OSF_Q_RATIO); /* Q26 */
         uint64_t f;
         eval(table, p, &c, r_m, z, r);
         if (i == 0u || r->f_max > result->envelope.max) {
@@ -278,9 +287,9 @@ osf_status osf_profile_at(const osf_table *table, uint32_t index, const osf_inpu
     osf_status st;
     call_terms c;
     const osf_profile *p;
-    int64_t a;
-    int64_t b;
-    int64_t z50;
+    int64_t a;   /* Q50 */
+    int64_t b;   /* Q50 */
+    int64_t z50; /* Q50 */
 
     if (out == NULL) {
         return OSF_E_NULL;
