@@ -15,6 +15,13 @@ done
 if [ -f "$dir/alone.txt" ]; then # written by alone-link.sh only when it passed
     pass=$((pass + 1))
 fi
+awk -v k="$key." '
+    { sub(k, "", $1); v[$1] = $2 }
+    END {
+        s = "[" substr(k, 1, length(k) - 1) "] measured:"
+        if ("insns_per_profile" in v) s = s " " v["insns_per_profile"] " insns/profile, " v["insns_per_call_16"] " insns/call (16 profiles),"
+        print s " stack predict " v["stack_bytes_predict"] " B, load " v["stack_bytes_load"] " B, code " v["code_bytes"] " B"
+    }' "$dir/bench.txt"
 out=$(awk -v key="$key" -f port/check-budgets.awk "$budgets" "$dir/bench.txt")
 echo "$out" | grep -v '^checks ' | sed "s/^/[$key]/"
 bp=$(echo "$out" | awk '$1 == "checks" { print $2 }')
