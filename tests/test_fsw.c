@@ -13,6 +13,7 @@
 #include "osf.h"
 #include "osf_kind.h"
 #include "osf_test.h"
+#include "osf_test_image.h"
 
 extern const uint8_t osf_mains_image[];
 extern const size_t osf_mains_image_len;
@@ -33,48 +34,6 @@ static uint8_t work[OSF_IMAGE_MAX_BYTES];
 
 /* ------------------------------------------------ independent image decoding */
 
-static uint32_t rd32(const uint8_t *p)
-{
-    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
-}
-
-static double rdf64(const uint8_t *p)
-{
-    uint64_t u = (uint64_t)rd32(p) | (uint64_t)rd32(p + 4) << 32;
-    double d;
-    memcpy(&d, &u, sizeof(d));
-    return d;
-}
-
-static uint32_t crc32_here(const uint8_t *d, size_t n)
-{
-    uint32_t crc = 0xFFFFFFFFu;
-    size_t i;
-    int k;
-    for (i = 0; i < n; i++) {
-        crc ^= d[i];
-        for (k = 0; k < 8; k++) crc = (crc & 1u) ? (crc >> 1) ^ 0xEDB88320u : crc >> 1;
-    }
-    return ~crc;
-}
-
-static void fix_crc(uint8_t *img, size_t len)
-{
-    uint32_t c = crc32_here(img, len - 4);
-    img[len - 4] = (uint8_t)c;
-    img[len - 3] = (uint8_t)(c >> 8);
-    img[len - 2] = (uint8_t)(c >> 16);
-    img[len - 1] = (uint8_t)(c >> 24);
-}
-
-static void put_f64(uint8_t *p, double d)
-{
-    uint64_t u;
-    int i;
-    memcpy(&u, &d, sizeof(u));
-    for (i = 0; i < 8; i++) p[i] = (uint8_t)(u >> (8 * i));
-}
-
 /* Profile fields straight from the image (binary64, SI). */
 typedef struct {
     long double h, d_ref, s, n_fill, i_chute, c_z, s_fb, i_fb, r_m_test, v_i_test, c_k_test;
@@ -86,17 +45,17 @@ static ref_profile ref_of(const uint8_t *img, unsigned k)
 {
     const uint8_t *p = img + PROF_OFF(k);
     ref_profile r;
-    r.h = rdf64(p + 0);
-    r.d_ref = rdf64(p + 8);
-    r.s = rdf64(p + 16);
-    r.n_fill = rdf64(p + 24);
-    r.i_chute = rdf64(p + 32);
-    r.c_z = rdf64(p + 40);
-    r.s_fb = rdf64(p + 48);
-    r.i_fb = rdf64(p + 56);
-    r.r_m_test = rdf64(p + 64);
-    r.v_i_test = rdf64(p + 72);
-    r.c_k_test = rdf64(p + 80);
+    r.h = osft_rdf64(p + 0);
+    r.d_ref = osft_rdf64(p + 8);
+    r.s = osft_rdf64(p + 16);
+    r.n_fill = osft_rdf64(p + 24);
+    r.i_chute = osft_rdf64(p + 32);
+    r.c_z = osft_rdf64(p + 40);
+    r.s_fb = osft_rdf64(p + 48);
+    r.i_fb = osft_rdf64(p + 56);
+    r.r_m_test = osft_rdf64(p + 64);
+    r.v_i_test = osft_rdf64(p + 72);
+    r.c_k_test = osft_rdf64(p + 80);
     return r;
 }
 
@@ -149,8 +108,8 @@ static long double rel(long double got, long double want)
     return d / (want < 0 ? -want : want);
 }
 
-static long double mass_of(const uint8_t *img) { return rdf64(img + 40); }
-static long double g_of(const uint8_t *img) { return rdf64(img + 32); }
+static long double mass_of(const uint8_t *img) { return osft_rdf64(img + 40); }
+static long double g_of(const uint8_t *img) { return osft_rdf64(img + 32); }
 
 static int load(const uint8_t *img, size_t len)
 {
@@ -167,7 +126,7 @@ static void test_round_trip(const char *name, const uint8_t *img, size_t len)
     int ok = load(img, len);
     OSF_CHECK(ok, "%s: bundled table loads", name);
     if (!ok) return;
-    n = rd32(img + 8);
+    n = osft_rd32(img + 8);
     OSF_CHECK(tab.count == n, "%s: count %u == header %u", name, (unsigned)tab.count, n);
     OSF_CHECK(rel((long double)osfh_d_param(tab.mass), mass_of(img)) < 1e-6L, "%s: mass", name);
     for (k = 0; k < n; k++) {
@@ -178,7 +137,7 @@ static void test_round_trip(const char *name, const uint8_t *img, size_t len)
                                    q->r_m_test, q->v_i_test, q->c_k_test, q->cos_gamma_test};
         unsigned f;
         for (f = 0; f < 12; f++) {
-            double want = rdf64(p + 8 * f);
+            double want = osft_rdf64(p + 8 * f);
 #if defined(OSF_NUMERIC_DOUBLE)
             OSF_CHECK(got[f] == want, "%s profile %u field %u: %.17g != %.17g", name, k, f,
                       got[f], want);
@@ -240,7 +199,7 @@ static void expect_mut(const uint8_t *img, size_t len, size_t off, const uint8_t
     osf_status st;
     memcpy(work, img, len);
     memcpy(work + off, bytes, nb);
-    fix_crc(work, len);
+    osft_fix_crc(work, len);
     st = osf_table_load(work, len, &tab, &d);
     OSF_CHECK(st == want, "%s: got %s want %s", what, osf_status_name(st), osf_status_name(want));
     OSF_CHECK(tab.magic_ok == 0u && tab.count == 0u, "%s: table left invalid", what);
@@ -254,7 +213,7 @@ static void expect_f64(const uint8_t *img, size_t len, size_t off, double v, osf
                        osf_field field, const char *what)
 {
     uint8_t b[8];
-    put_f64(b, v);
+    osft_put_f64(b, v);
     expect_mut(img, len, off, b, 8, want, field, what);
 }
 
@@ -277,7 +236,7 @@ static void test_header_checks(const uint8_t *img, size_t len)
     expect_mut(img, len, 6, b, 2, OSF_E_IMAGE_UNITS, OSF_FIELD_NONE, "units 7");
     {
         /* count that disagrees with the length */
-        uint32_t c = rd32(img + 8) + 1u;
+        uint32_t c = osft_rd32(img + 8) + 1u;
         uint8_t cb[4] = {(uint8_t)c, (uint8_t)(c >> 8), (uint8_t)(c >> 16), (uint8_t)(c >> 24)};
         expect_mut(img, len, 8, cb, 4, OSF_E_IMAGE_LENGTH, OSF_FIELD_NONE, "count+1");
     }
@@ -288,7 +247,7 @@ static void test_header_checks(const uint8_t *img, size_t len)
         memset(small + 8, 0, 4);
         small[12] = (uint8_t)OSF_IMAGE_BYTES(0);
         small[13] = small[14] = small[15] = 0;
-        fix_crc(small, sizeof(small));
+        osft_fix_crc(small, sizeof(small));
         OSF_CHECK(osf_table_load(small, sizeof(small), &tab, &d) == OSF_E_IMAGE_COUNT,
                   "count 0 refused");
     }
@@ -329,8 +288,8 @@ static void test_profile_checks(const uint8_t *img, size_t len)
     expect_mut(img, len, PROF_OFF(1) - 2 * OSF_NAME_LEN, b, 1, OSF_E_IMAGE_NAME, OSF_FIELD_NONE,
                "profile 1 test id byte 0x80");
     memcpy(work, img, len);
-    put_f64(work + p + 40, 4.9e-324);
-    fix_crc(work, len);
+    osft_put_f64(work + p + 40, 4.9e-324);
+    osft_fix_crc(work, len);
     (void)osf_table_load(work, len, &tab, &d);
     OSF_CHECK(d.profile == 1 && d.offset == p + 40, "diag names profile %d offset %u",
               (int)d.profile, (unsigned)d.offset);

@@ -20,7 +20,7 @@ $(GEN)/drogues.osft $(GEN)/drogues_table.c: $(SAN_BIN)/osf-tablegen host_sim/dat
 TEST_CFLAGS = -std=c99 -Wall -Wextra -Werror -Iinclude -Ihost_sim -Itests -O1 -g $(SAN) \
               -D_POSIX_C_SOURCE=200809L
 
-$(TEST_BIN)/test_fsw: tests/test_fsw.c tests/osf_test.h $(GEN)/mains_table.c $(GEN)/drogues_table.c $(FSW_SAN_OBJ)
+$(TEST_BIN)/test_fsw: tests/test_fsw.c tests/osf_test.h tests/osf_test_image.h $(GEN)/mains_table.c $(GEN)/drogues_table.c $(FSW_SAN_OBJ)
 	@mkdir -p $(@D)
 	$(HOST_CC) $(TEST_CFLAGS) $(call KIND_DEF,$(NUMERIC)) tests/test_fsw.c $(GEN)/mains_table.c $(GEN)/drogues_table.c $(FSW_SAN_OBJ) -o $@ -lm
 
