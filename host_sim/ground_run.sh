@@ -44,11 +44,13 @@ say "== figures"
 gp() { gnuplot -e "dir='$plots'; $1" "$plots/$2"; say "   $3"; }
 "$bin/osf-curves" --table "$out/mains.osft" --r-m-min 1e-3 --out "$g/fig7_curves.dat" \
     --points-out "$g/fig7_points.dat" | sed 's/^/   /'
-gp "curves='$g/fig7_curves.dat'; points='$g/fig7_points.dat'; out='$g/fig7_mains_ck_rm.png'; xmin=1e-3; ttl='CPAS mains, 1st reefed stage, PCDTV (Table 1): C_k extrapolations (Eqs. 8-10, flight module)'" \
+awk -F, 'NR > 1 { print $6, $9 }' host_sim/data/mains_pcdtv.csv > "$g/fig7_all_rows.dat"
+awk -F, 'NR > 1 { print $6, $9 }' host_sim/data/drogues_pcdtv.csv > "$g/fig9_all_rows.dat"
+gp "curves='$g/fig7_curves.dat'; points='$g/fig7_points.dat'; data='$g/fig7_all_rows.dat'; out='$g/fig7_mains_ck_rm.png'; xmin=1e-3; ttl='CPAS mains, 1st reefed stage, PCDTV (Table 1): C_k extrapolations (Eqs. 8-10, flight module)'" \
     ck_rm.gp "$g/fig7_mains_ck_rm.png"
 "$bin/osf-curves" --table "$out/drogues.osft" --r-m-min 1e-4 --out "$g/fig9_curves.dat" \
     --points-out "$g/fig9_points.dat" | sed 's/^/   /'
-gp "curves='$g/fig9_curves.dat'; points='$g/fig9_points.dat'; out='$g/fig9_drogues_ck_rm.png'; xmin=1e-4; ttl='CPAS drogues, 1st reefed stage, PCDTV (Table 3): C_k extrapolations (Eqs. 8-10, flight module)'" \
+gp "curves='$g/fig9_curves.dat'; points='$g/fig9_points.dat'; data='$g/fig9_all_rows.dat'; out='$g/fig9_drogues_ck_rm.png'; xmin=1e-4; ttl='CPAS drogues, 1st reefed stage, PCDTV (Table 3): C_k extrapolations (Eqs. 8-10, flight module)'" \
     ck_rm.gp "$g/fig9_drogues_ck_rm.png"
 "$bin/osf-curves" --table "$out/mains.osft" --r-m-min 1e-3 --sensitivity CDT-3-4:SN5 \
     --v-factors 0.84,1.16 --n-factors 0.7,1.3 --out "$g/fig6_curves.dat" | sed 's/^/   /'
