@@ -10,7 +10,14 @@ mark=$("${tool}nm" "$elf" | awk '$3 == "osf_bench_mark" { print $1 }')
 [ -n "$mark" ] || { echo "trace-run.sh: no osf_bench_mark in $elf" >&2; exit 1; }
 mark=$(printf '0x%x' $((0x$mark & ~1))) # Thumb: the symbol's low bit is not in the PC
 filter="$(paste -sd, "$ranges"),$mark+1"
-if ! timeout "${PORT_TIMEOUT:-300}" "$@" "$elf" -singlestep -d exec,nochain -dfilter "$filter" \
+# one instruction per translation block: -singlestep up to QEMU 8.0, then an accel option
+if "$1" -help 2>/dev/null | grep -q -- '^-singlestep'; then
+    one="-singlestep"
+else
+    one="-accel tcg,one-insn-per-tb=on"
+fi
+# shellcheck disable=SC2086 # $one is an option list
+if ! timeout "${PORT_TIMEOUT:-300}" "$@" "$elf" $one -d exec,nochain -dfilter "$filter" \
     -D "$trace" >/dev/null 2>&1; then
     echo "trace-run.sh: trace run of $elf failed" >&2
     rm -f "$trace"
