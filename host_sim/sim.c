@@ -340,13 +340,19 @@ static int sweep(const options *op, const osfg_sim_cfg *base)
         size_t lv;
         printf("at V_ls = V_test (sampled R_m / R_m,test %.3g..%.3g):\n", rlo, rhi);
         for (lv = 0; lv < 2; lv++) {
-            int holds = lo_bad[lv] < 0.5 && hi_bad[lv] > 2.0;
-            printf("  |error| <= %2.0f %% for every member when %.3g < R_m/R_m,test < %.3g "
-                   "(a factor %.2f range): the factor-2 claim %s at this tolerance\n",
-                   lv == 0 ? 5.0 : 10.0, lo_bad[lv] > 0.0 ? lo_bad[lv] : rlo,
-                   isinf(hi_bad[lv]) ? rhi : hi_bad[lv],
-                   (isinf(hi_bad[lv]) ? rhi : hi_bad[lv]) / (lo_bad[lv] > 0.0 ? lo_bad[lv] : rlo),
-                   holds ? "HOLDS" : "DOES NOT HOLD");
+            /* the band: between the nearest failing points, or the sampled ends */
+            double lo = lo_bad[lv] > 0.0 ? lo_bad[lv] : rlo;
+            double hi = isinf(hi_bad[lv]) ? rhi : hi_bad[lv];
+            const char *verdict = "DOES NOT HOLD";
+            if (lo_bad[lv] < 0.5 && hi_bad[lv] > 2.0) {
+                verdict = (rlo <= 0.5 && rhi >= 2.0) ? "HOLDS" : "is not contradicted (but "
+                                                                 "[0.5, 2] was not fully sampled)";
+            }
+            printf("  |error| <= %2.0f %% for every member %s %.3g%s R_m/R_m,test %s %.3g "
+                   "(a factor %.2f span): the factor-2 claim ([0.5, 2] x R_m,test) %s at this "
+                   "tolerance\n", lv == 0 ? 5.0 : 10.0, "when", lo,
+                   lo_bad[lv] > 0.0 ? " <" : " <=", isinf(hi_bad[lv]) ? "<=" : "<", hi, hi / lo,
+                   verdict);
         }
     }
     free(t);
