@@ -11,9 +11,34 @@
 #define F64_FRAC_MASK UINT64_C(0x000FFFFFFFFFFFFF)
 #define TOP_BIT (UINT64_C(1) << 63)
 
-static osf_fxw fxw_zero(void)
+/* Working form of an osf_fxw, by value inside this file: (-1)^neg m 2^e, m >= 2^63 or 0. */
+typedef struct {
+    uint64_t m;
+    int32_t e;
+    uint32_t neg;
+} fxv;
+
+static fxv ld(const osf_fxw *p)
 {
-    osf_fxw z;
+    fxv v;
+    v.m = ((uint64_t)p->hi << 32) | (uint64_t)p->lo;
+    v.e = (int32_t)p->e;
+    v.neg = (uint32_t)p->neg;
+    return v;
+}
+
+/* Exponents stay within +-8000 (binary64 inputs, range-checked, a few operations): int16. */
+static void st(osf_fxw *p, fxv v)
+{
+    p->hi = (uint32_t)(v.m >> 32);
+    p->lo = (uint32_t)v.m;
+    p->e = (int16_t)v.e;
+    p->neg = (uint16_t)v.neg;
+}
+
+static fxv fxw_zero(void)
+{
+    fxv z;
     z.m = 0u;
     z.e = 0;
     z.neg = 0u;
@@ -21,9 +46,9 @@ static osf_fxw fxw_zero(void)
 }
 
 /* Shift m left until bit 63 is set (at most 63 steps; m != 0). */
-static osf_fxw normalise(uint64_t m, int32_t e, uint32_t neg)
+static fxv normalise(uint64_t m, int32_t e, uint32_t neg)
 {
-    osf_fxw r;
+    fxv r;
     uint32_t i;
     if (m == 0u) {
         return fxw_zero();
@@ -38,7 +63,7 @@ static osf_fxw normalise(uint64_t m, int32_t e, uint32_t neg)
     return r;
 }
 
-static osf_fxw fxw_from_f64(uint64_t bits)
+static fxv fxw_from_f64(uint64_t bits)
 {
     uint32_t neg = (uint32_t)(bits >> 63);
     int32_t exp = (int32_t)((bits >> 52) & F64_EXP_MASK);
@@ -50,7 +75,7 @@ static osf_fxw fxw_from_f64(uint64_t bits)
     return normalise(frac | (UINT64_C(1) << 52), exp - 1075, neg);
 }
 
-static osf_fxw fxw_from_q(int64_t v, uint32_t q)
+static fxv fxw_from_q(int64_t v, uint32_t q)
 {
     uint64_t mag = (v < 0) ? (0u - (uint64_t)v) : (uint64_t)v;
     return normalise(mag, -(int32_t)q, v < 0 ? 1u : 0u);
@@ -61,7 +86,7 @@ static osf_fxw fxw_from_q(int64_t v, uint32_t q)
  * [2^126, 2^128); its top 64 bits (rounded half up on bit 63 of the low word) are the new
  * mantissa. Exponents add; they stay far inside int32 (binary64 exponents, few steps).
  */
-static osf_fxw fxw_mul(osf_fxw a, osf_fxw b)
+static fxv fxw_mul(fxv a, fxv b)
 {
     uint64_t a_hi = a.m >> 32;
     uint64_t a_lo = a.m & 0xFFFFFFFFu;
@@ -69,7 +94,7 @@ static osf_fxw fxw_mul(osf_fxw a, osf_fxw b)
     uint64_t b_lo = b.m & 0xFFFFFFFFu;
     uint64_t hh, hl, lh, ll, mid, lo, hi, carry;
     int32_t e;
-    osf_fxw r;
+    fxv r;
 
     if (a.m == 0u || b.m == 0u) {
         return fxw_zero();
@@ -104,7 +129,7 @@ static osf_fxw fxw_mul(osf_fxw a, osf_fxw b)
  * dividend pre-doubled when a.m < b.m so that the quotient lies in [2^63, 2^64); the
  * partial remainder is kept as a 65-bit (carry, r) pair. Rounded half up.
  */
-static osf_fxw fxw_div(osf_fxw a, osf_fxw b)
+static fxv fxw_div(fxv a, fxv b)
 {
     uint64_t r = a.m;
     uint64_t d = b.m;
@@ -112,7 +137,7 @@ static osf_fxw fxw_div(osf_fxw a, osf_fxw b)
     uint64_t carry = 0u;
     int32_t e = a.e - b.e - 63;
     uint32_t i;
-    osf_fxw out;
+    fxv out;
 
     if (a.m == 0u || b.m == 0u) {
         return fxw_zero(); /* b = 0 is excluded by the caller's range checks */
@@ -149,10 +174,10 @@ static osf_fxw fxw_div(osf_fxw a, osf_fxw b)
  * values below 2^63 cannot wrap; the smaller operand is shifted right by the exponent
  * difference (bits beyond 2^-63 of the larger are dropped); renormalised after.
  */
-static osf_fxw fxw_sub(osf_fxw a, osf_fxw b)
+static fxv fxw_sub(fxv a, fxv b)
 {
-    osf_fxw big = a;
-    osf_fxw small = b;
+    fxv big = a;
+    fxv small = b;
     uint32_t small_neg = b.neg ^ 1u;
     uint32_t big_neg = a.neg;
     uint64_t mb, ms, m;
@@ -184,7 +209,7 @@ static osf_fxw fxw_sub(osf_fxw a, osf_fxw b)
     return normalise(m, big.e + 1, neg);
 }
 
-static int32_t fxw_cmp(osf_fxw a, osf_fxw b)
+static int32_t fxw_cmp(fxv a, fxv b)
 {
     int32_t mag;
     int32_t sa = (a.m == 0u) ? 0 : (a.neg != 0u ? -1 : 1);
@@ -210,7 +235,7 @@ static int32_t fxw_cmp(osf_fxw a, osf_fxw b)
  * magnitude >= 2^63, which int64 cannot hold (refused). Otherwise m is shifted right by
  * n = -(e + q) with round to nearest, ties to even; n >= 65 leaves less than 1/2 (0).
  */
-static bool fxw_to_q(osf_fxw a, uint32_t q, int64_t *out)
+static bool fxw_to_q(fxv a, uint32_t q, int64_t *out)
 {
     int64_t sh;
     uint64_t keep, rem, half;
@@ -251,53 +276,51 @@ static bool fxw_to_q(osf_fxw a, uint32_t q, int64_t *out)
 
 void osf__fxw_bits(osf_fxw *r, uint64_t bits)
 {
-    *r = fxw_from_f64(bits);
+    st(r, fxw_from_f64(bits));
 }
 
 void osf__fxw_field(osf_fxw *r, const uint8_t *f64, uint32_t i)
 {
-    *r = fxw_from_f64(osf__rd_u64(f64 + 8u * i));
+    st(r, fxw_from_f64(osf__rd_u64(f64 + 8u * i)));
 }
 
 void osf__fxw_q(osf_fxw *r, int64_t v, uint32_t q)
 {
-    *r = fxw_from_q(v, q);
+    st(r, fxw_from_q(v, q));
+}
+
+void osf__fxw_scale2(osf_fxw *r, int32_t k)
+{
+    fxv v = ld(r);
+    if (v.m != 0u) {
+        v.e += k;
+    }
+    st(r, v);
 }
 
 void osf__fxw_mul(osf_fxw *r, const osf_fxw *a, const osf_fxw *b)
 {
-    *r = fxw_mul(*a, *b);
+    st(r, fxw_mul(ld(a), ld(b)));
 }
 
 void osf__fxw_div(osf_fxw *r, const osf_fxw *a, const osf_fxw *b)
 {
-    *r = fxw_div(*a, *b);
+    st(r, fxw_div(ld(a), ld(b)));
 }
 
 void osf__fxw_sub(osf_fxw *r, const osf_fxw *a, const osf_fxw *b)
 {
-    *r = fxw_sub(*a, *b);
+    st(r, fxw_sub(ld(a), ld(b)));
 }
 
 int32_t osf__fxw_cmp(const osf_fxw *a, const osf_fxw *b)
 {
-    return fxw_cmp(*a, *b);
-}
-
-bool osf__fxw_close(const osf_fxw *a, const osf_fxw *b, uint32_t rtol_log2)
-{
-    osf_fxw d;
-    osf_fxw lim = *b;
-    osf__fxw_sub(&d, a, b);
-    d.neg = 0u;
-    lim.neg = 0u;
-    lim.e -= (int32_t)rtol_log2;
-    return osf__fxw_cmp(&d, &lim) <= 0;
+    return fxw_cmp(ld(a), ld(b));
 }
 
 bool osf__fxw_to_q(const osf_fxw *a, uint32_t q, int64_t *out)
 {
-    return fxw_to_q(*a, q, out);
+    return fxw_to_q(ld(a), q, out);
 }
 
 osf_fxd osf__fx_decode(uint64_t bits, uint32_t q, int64_t *out)
@@ -305,11 +328,7 @@ osf_fxd osf__fx_decode(uint64_t bits, uint32_t q, int64_t *out)
     if (osf__f64_is_nonfinite(bits)) {
         return OSF_FXD_NOT_FINITE;
     }
-    {
-        osf_fxw w;
-        osf__fxw_bits(&w, bits);
-        return osf__fxw_to_q(&w, q, out) ? OSF_FXD_OK : OSF_FXD_TOO_LARGE;
-    }
+    return fxw_to_q(fxw_from_f64(bits), q, out) ? OSF_FXD_OK : OSF_FXD_TOO_LARGE;
 }
 
 #else

@@ -219,16 +219,18 @@ int32_t osf__fx_div_q30(uint32_t a, uint32_t b);
 int32_t osf__fx_cos_q30(int32_t x_q30);
 
 /* ---- Load-time wide values (integer only) ----
- * A value (-1)^neg m 2^e with a 64-bit mantissa m normalised to m >= 2^63 (or m = 0).
+ * A value (-1)^neg m 2^e with a 64-bit mantissa m normalised to m >= 2^63 (or m = 0),
+ * stored in 12 bytes (two 32-bit halves, a 16-bit exponent: the load's chains of a few
+ * operations on range-checked binary64 values keep it within +-8000).
  * Used only to decode and derive the table's kernel constants: products, quotients and
  * differences of binary64 fields keep 2^-62 relative precision whatever their scale, and
- * each kernel constant is then rounded once to its Q. Cannot overflow (32-bit exponent,
- * fed by binary64 exponents and a bounded number of operations). */
+ * each kernel constant is then rounded once to its Q. Cannot overflow (see above). */
 typedef struct {
-    uint64_t m;
-    int32_t e;
-    uint32_t neg;
-} osf_fxw;
+    uint32_t hi;  /* mantissa m = hi 2^32 + lo, m >= 2^63 or m = 0 */
+    uint32_t lo;
+    int16_t e;    /* binary exponent */
+    uint16_t neg; /* sign */
+} osf_fxw;        /* 12 bytes: the loader keeps a few on its stack */
 
 typedef enum { OSF_FXD_OK = 0, OSF_FXD_NOT_FINITE, OSF_FXD_TOO_LARGE } osf_fxd;
 
@@ -240,13 +242,14 @@ osf_fxd osf__fx_decode(uint64_t bits, uint32_t q, int64_t *out);
 void osf__fxw_bits(osf_fxw *r, uint64_t bits);           /* a finite binary64, exact */
 void osf__fxw_field(osf_fxw *r, const uint8_t *f64, uint32_t i); /* the i-th LE binary64 at f64 */
 void osf__fxw_q(osf_fxw *r, int64_t v, uint32_t q);      /* v / 2^q, exact */
+void osf__fxw_scale2(osf_fxw *r, int32_t k);             /* r 2^k, exact */
 void osf__fxw_mul(osf_fxw *r, const osf_fxw *a, const osf_fxw *b);
 void osf__fxw_div(osf_fxw *r, const osf_fxw *a, const osf_fxw *b); /* b != 0 */
 void osf__fxw_sub(osf_fxw *r, const osf_fxw *a, const osf_fxw *b);
 int32_t osf__fxw_cmp(const osf_fxw *a, const osf_fxw *b); /* -1, 0, 1 */
-bool osf__fxw_close(const osf_fxw *a, const osf_fxw *b, uint32_t rtol_log2); /* |a-b| <= |b| 2^-k */
 /* round(a 2^q) (ties to even) into *out if it fits int64; false otherwise. */
 bool osf__fxw_to_q(const osf_fxw *a, uint32_t q, int64_t *out);
+
 
 #endif /* OSF_NUMERIC_FIXED */
 #endif /* OSF_FIXED_H */

@@ -86,10 +86,16 @@ static int32_t field_q(const uint8_t *f64, uint32_t i, uint32_t q)
 }
 
 
-/* A precomputed field agrees with its value from the sources (2^-30 relative). */
+/* A precomputed field agrees with its value from the sources: |a - b| <= |b| 2^-30. */
 static bool close_rel(const osf_fxw *a, const osf_fxw *b)
 {
-    return osf__fxw_close(a, b, OSF_FX_RTOL_LOG2);
+    osf_fxw d;
+    osf_fxw lim = *b;
+    osf__fxw_sub(&d, a, b);
+    d.neg = 0u;
+    lim.neg = 0u;
+    osf__fxw_scale2(&lim, -OSF_FX_RTOL_LOG2);
+    return osf__fxw_cmp(&d, &lim) <= 0;
 }
 
 /* a > bound / 2^q */
@@ -100,7 +106,7 @@ static bool above(const osf_fxw *a, int64_t bound, uint32_t q)
     return osf__fxw_cmp(a, &b) > 0;
 }
 
-/* A wide value rounded to Q q; false if it does not fit int32 (the callers bound it). */
+/* round(a 2^q) (ties to even) into *out if it fits int32; false otherwise. */
 static bool narrow(const osf_fxw *a, uint32_t q, int32_t *out)
 {
     int64_t v = 0;
@@ -113,24 +119,22 @@ static bool narrow(const osf_fxw *a, uint32_t q, int32_t *out)
 
 osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *bad)
 {
-    int64_t v[H_F64_COUNT];
+    /* where the 8 parameters go (Q40); the 5 envelope fields get their own Q below */
+    osf_param *const dst[8] = {&t->g,     &t->mass,  &t->inv_mass,  &t->rm_cutoff,
+                               &t->rm_lo, &t->rm_hi, &t->z_fit_min, &t->z_fit_max};
+    int64_t v = 0;
     uint32_t i;
 
     for (i = 0u; i < H_F64_COUNT; i++) {
-        osf_status st = field(f64, i, &header_range[i], HEADER_OPEN, &v[i]);
+        osf_status st = field(f64, i, &header_range[i], HEADER_OPEN, &v);
         if (st != OSF_OK) {
             *bad = (osf_field)((uint32_t)OSF_FIELD_G + i);
             return st;
         }
+        if (i < 8u) {
+            *dst[i] = v; /* rm_lo, rm_hi: the factors until osf__load_rm_range */
+        }
     }
-    t->g = v[0];
-    t->mass = v[1];
-    t->inv_mass = v[2];
-    t->rm_cutoff = v[3];
-    t->rm_lo = v[4]; /* factors until osf__load_rm_range */
-    t->rm_hi = v[5];
-    t->z_fit_min = v[6];
-    t->z_fit_max = v[7];
     t->v_i_min = field_q(f64, 8u, OSF_Q_SPEED);
     t->v_i_max = field_q(f64, 9u, OSF_Q_SPEED);
     t->rho_min = field_q(f64, 10u, OSF_Q_DENSITY);
@@ -194,42 +198,42 @@ static void store(osf_profile *p, uint32_t i, osf_param v)
 
 /* Consistency of sqrt_s, s_1p5, hn and ck_prefactor with their sources (as the double
  * kind), in wide values. OSF_FIELD_NONE when all agree. */
-static osf_field derived_ok(const uint8_t *f64)
+static osf_field derived_ok(const uint8_t *f64, osf_fxw *w)
 {
-    osf_fxw s, sq, x, y, z;
-    osf__fxw_field(&s, f64, PS);
-    osf__fxw_field(&sq, f64, PSQRT_S);
-    osf__fxw_mul(&x, &sq, &sq);
-    if (!close_rel(&x, &s)) {
+    osf_fxw *s = &w[0], *sq = &w[1], *x = &w[2], *y = &w[3], *z = &w[4];
+    osf__fxw_field(s, f64, PS);
+    osf__fxw_field(sq, f64, PSQRT_S);
+    osf__fxw_mul(x, sq, sq);
+    if (!close_rel(x, s)) {
         return OSF_FIELD_SQRT_S;
     }
-    osf__fxw_mul(&x, &s, &sq);
-    osf__fxw_field(&y, f64, PS_1P5);
-    if (!close_rel(&y, &x)) {
+    osf__fxw_mul(x, s, sq);
+    osf__fxw_field(y, f64, PS_1P5);
+    if (!close_rel(y, x)) {
         return OSF_FIELD_S_1P5;
     }
-    osf__fxw_field(&x, f64, PH);
-    osf__fxw_field(&y, f64, PN_FILL);
-    osf__fxw_mul(&x, &x, &y);
-    osf__fxw_field(&y, f64, PHN);
-    if (!close_rel(&y, &x)) {
+    osf__fxw_field(x, f64, PH);
+    osf__fxw_field(y, f64, PN_FILL);
+    osf__fxw_mul(x, x, y);
+    osf__fxw_field(y, f64, PHN);
+    if (!close_rel(y, x)) {
         return OSF_FIELD_HN;
     }
     /* (2 sqrt(S) / D_ref - S_fb I_fb / S) C_z / I_chute */
-    osf__fxw_field(&y, f64, PD_REF);
-    osf__fxw_div(&x, &sq, &y);
-    x.e += 1; /* x 2, exact (sqrt_s > 0) */
-    osf__fxw_field(&y, f64, PS_FB);
-    osf__fxw_field(&z, f64, PI_FB);
-    osf__fxw_mul(&y, &y, &z);
-    osf__fxw_div(&y, &y, &s);
-    osf__fxw_sub(&x, &x, &y);
-    osf__fxw_field(&y, f64, PC_Z);
-    osf__fxw_mul(&x, &x, &y);
-    osf__fxw_field(&y, f64, PI_CHUTE);
-    osf__fxw_div(&x, &x, &y);
-    osf__fxw_field(&y, f64, PCK_PRE);
-    return close_rel(&y, &x) ? OSF_FIELD_NONE : OSF_FIELD_CK_PREFACTOR;
+    osf__fxw_field(y, f64, PD_REF);
+    osf__fxw_div(x, sq, y);
+    osf__fxw_scale2(x, 1); /* x 2, exact */
+    osf__fxw_field(y, f64, PS_FB);
+    osf__fxw_field(z, f64, PI_FB);
+    osf__fxw_mul(y, y, z);
+    osf__fxw_div(y, y, s);
+    osf__fxw_sub(x, x, y);
+    osf__fxw_field(y, f64, PC_Z);
+    osf__fxw_mul(x, x, y);
+    osf__fxw_field(y, f64, PI_CHUTE);
+    osf__fxw_div(x, x, y);
+    osf__fxw_field(y, f64, PCK_PRE);
+    return close_rel(y, x) ? OSF_FIELD_NONE : OSF_FIELD_CK_PREFACTOR;
 }
 
 /*
@@ -242,68 +246,68 @@ static osf_field derived_ok(const uint8_t *f64)
  * which also bounds k_zg1 by 18. R_m and A are stored at rho_ref (x rho_ref / rho_max <= 2).
  */
 static osf_status kernel(const uint8_t *hdr_f64, const uint8_t *f64, const osf_table *t,
-                         osf_profile *p, osf_field *bad)
+                         osf_profile *p, osf_field *bad, osf_fxw *w)
 {
-    osf_fxw hn, x, y, kz, krm, kzr;
-    osf__fxw_field(&hn, f64, PHN);
-    osf__fxw_field(&y, f64, PC_Z);
-    osf__fxw_mul(&kz, &hn, &y); /* k_zc */
-    if (!narrow(&kz, OSF_Q_K_ZC, &p->k_zc) || p->k_zc > OSF_FX_K_ZC_MAX) {
+    osf_fxw *hn = &w[0], *x = &w[1], *y = &w[2], *kz = &w[3], *krm = &w[4], *kzr = &w[5];
+    osf__fxw_field(hn, f64, PHN);
+    osf__fxw_field(y, f64, PC_Z);
+    osf__fxw_mul(kz, hn, y); /* k_zc */
+    if (!narrow(kz, OSF_Q_K_ZC, &p->k_zc) || p->k_zc > OSF_FX_K_ZC_MAX) {
         *bad = OSF_FIELD_HN;
         return OSF_E_FIELD_RANGE;
     }
-    osf__fxw_field(&x, f64, PS_1P5);
-    osf__fxw_field(&y, hdr_f64, HINV_MASS);
-    osf__fxw_mul(&krm, &x, &y);
-    osf__fxw_field(&y, hdr_f64, HRHO_MAX);
-    osf__fxw_mul(&krm, &krm, &y);  /* R_m at rho_max */
-    osf__fxw_mul(&kzr, &kz, &krm); /* its C_z term of Z */
-    if (above(&krm, OSF_FX_R_M_MAX, OSF_Q_RATIO) || above(&kzr, OSF_FX_K_ZR1_MAX, OSF_Q_RATIO)) {
+    osf__fxw_field(x, f64, PS_1P5);
+    osf__fxw_field(y, hdr_f64, HINV_MASS);
+    osf__fxw_mul(krm, x, y);
+    osf__fxw_field(y, hdr_f64, HRHO_MAX);
+    osf__fxw_mul(krm, krm, y);  /* R_m at rho_max */
+    osf__fxw_mul(kzr, kz, krm); /* its C_z term of Z */
+    if (above(krm, OSF_FX_R_M_MAX, OSF_Q_RATIO) || above(kzr, OSF_FX_K_ZR1_MAX, OSF_Q_RATIO)) {
         return OSF_E_ENVELOPE_Z; /* *bad stays OSF_FIELD_NONE */
     }
 
     /* k_zg1 = H n_fill g D_ref / v_i_min^2 (kz from here on) */
-    osf__fxw_field(&x, hdr_f64, HG);
-    osf__fxw_mul(&kz, &hn, &x);
-    osf__fxw_field(&x, f64, PD_REF);
-    osf__fxw_mul(&kz, &kz, &x);
-    osf__fxw_field(&x, hdr_f64, HV_MIN);
-    osf__fxw_mul(&y, &x, &x);
-    osf__fxw_div(&kz, &kz, &y);
+    osf__fxw_field(x, hdr_f64, HG);
+    osf__fxw_mul(kz, hn, x);
+    osf__fxw_field(x, f64, PD_REF);
+    osf__fxw_mul(kz, kz, x);
+    osf__fxw_field(x, hdr_f64, HV_MIN);
+    osf__fxw_mul(y, x, x);
+    osf__fxw_div(kz, kz, y);
 
     /* envelope corners */
-    osf__fxw_field(&y, hdr_f64, HV_MAX);
-    osf__fxw_div(&x, &x, &y); /* v_i_min / v_i_max */
-    osf__fxw_mul(&x, &x, &x);
-    osf__fxw_mul(&x, &x, &kz);
-    osf__fxw_q(&y, osf__fx_cos_q30(t->gamma_max), OSF_FXQ_UNIT);
-    osf__fxw_mul(&x, &x, &y);
-    osf__fxw_sub(&x, &kzr, &x);
-    if (above(&x, OSF_FX_Z_HARD_MAX, OSF_Q_RATIO)) {
+    osf__fxw_field(y, hdr_f64, HV_MAX);
+    osf__fxw_div(x, x, y); /* v_i_min / v_i_max */
+    osf__fxw_mul(x, x, x);
+    osf__fxw_mul(x, x, kz);
+    osf__fxw_q(y, osf__fx_cos_q30(t->gamma_max), OSF_FXQ_UNIT);
+    osf__fxw_mul(x, x, y);
+    osf__fxw_sub(x, kzr, x);
+    if (above(x, OSF_FX_Z_HARD_MAX, OSF_Q_RATIO)) {
         return OSF_E_ENVELOPE_Z;
     }
-    osf__fxw_field(&x, hdr_f64, HRHO_MIN);
-    osf__fxw_field(&y, hdr_f64, HRHO_MAX);
-    osf__fxw_div(&x, &x, &y);
-    osf__fxw_mul(&x, &x, &kzr);
-    osf__fxw_sub(&x, &x, &kz);
-    osf__fxw_q(&y, OSF_FX_Z_HARD_MIN, OSF_Q_RATIO);
-    if (osf__fxw_cmp(&x, &y) < 0 || !narrow(&kz, OSF_FXQ_K_ZG1, &p->k_zg1)) {
+    osf__fxw_field(x, hdr_f64, HRHO_MIN);
+    osf__fxw_field(y, hdr_f64, HRHO_MAX);
+    osf__fxw_div(x, x, y);
+    osf__fxw_mul(x, x, kzr);
+    osf__fxw_sub(x, x, kz);
+    osf__fxw_q(y, OSF_FX_Z_HARD_MIN, OSF_Q_RATIO);
+    if (osf__fxw_cmp(x, y) < 0 || !narrow(kz, OSF_FXQ_K_ZG1, &p->k_zg1)) {
         return OSF_E_ENVELOPE_Z; /* z_lo >= -2 bounds k_zg1 by 18: it fits */
     }
 
     /* R_m and A at rho_ref = 2^(1 - rho_shift): x rho_ref / rho_max (<= 2) */
-    osf__fxw_q(&x, 2, t->rho_shift);
-    osf__fxw_field(&y, hdr_f64, HRHO_MAX);
-    osf__fxw_div(&x, &x, &y);
-    osf__fxw_mul(&krm, &krm, &x);
-    osf__fxw_mul(&kzr, &kzr, &x);
+    osf__fxw_q(x, 2, t->rho_shift);
+    osf__fxw_field(y, hdr_f64, HRHO_MAX);
+    osf__fxw_div(x, x, y);
+    osf__fxw_mul(krm, krm, x);
+    osf__fxw_mul(kzr, kzr, x);
     /* k_ck in [0.01, 5] and k_f = S / 2 in [0.05, 1000]: one rounding from binary64 */
-    osf__fxw_field(&x, f64, PCK_PRE);
-    osf__fxw_field(&y, f64, PS);
-    y.e -= 1; /* S / 2, exact */
-    if (!narrow(&krm, OSF_FXQ_K_RM1, &p->k_rm1) || !narrow(&kzr, OSF_FXQ_K_ZR1, &p->k_zr1) ||
-        !narrow(&x, OSF_Q_K_CK, &p->k_ck) || !narrow(&y, OSF_Q_K_F, &p->k_f)) {
+    osf__fxw_field(x, f64, PCK_PRE);
+    osf__fxw_field(y, f64, PS);
+    osf__fxw_scale2(y, -1); /* S / 2, exact */
+    if (!narrow(krm, OSF_FXQ_K_RM1, &p->k_rm1) || !narrow(kzr, OSF_FXQ_K_ZR1, &p->k_zr1) ||
+        !narrow(x, OSF_Q_K_CK, &p->k_ck) || !narrow(y, OSF_Q_K_F, &p->k_f)) {
         return OSF_E_ENVELOPE_Z; /* unreachable: 20, 32, 5, 1000 fit Q26, Q25, Q28, Q21 */
     }
     return OSF_OK;
@@ -312,6 +316,7 @@ static osf_status kernel(const uint8_t *hdr_f64, const uint8_t *f64, const osf_t
 osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
                                     const osf_table *t, osf_profile *p, osf_field *bad)
 {
+    osf_fxw w[6];
     uint32_t i;
     for (i = 0u; i < OSF_IMAGE_PROFILE_F64; i++) {
         int64_t v = 0;
@@ -322,11 +327,12 @@ osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
         }
         store(p, i, v);
     }
-    *bad = derived_ok(f64);
+    /* one set of wide registers for both steps (the loader's stack) */
+    *bad = derived_ok(f64, w);
     if (*bad != OSF_FIELD_NONE) {
         return OSF_E_FIELD_DERIVED;
     }
-    return kernel(hdr_f64, f64, t, p, bad);
+    return kernel(hdr_f64, f64, t, p, bad, w);
 }
 
 /*

@@ -176,7 +176,8 @@ static void wide_arith(void)
         want[2] = a - b;
         for (k = 0; k < 3; k++) {
             long double e;
-            r[k] = ldexpl((long double)w[k].m, w[k].e) * (w[k].neg ? -1.0L : 1.0L);
+            r[k] = ldexpl((long double)(((uint64_t)w[k].hi << 32) | w[k].lo), w[k].e) *
+                   (w[k].neg ? -1.0L : 1.0L);
             e = fabsl(r[k] - want[k]) / fabsl(want[k]);
             if (k == 2) {
                 /* subtraction: relative to the larger operand (cancellation) */
