@@ -3,6 +3,7 @@
 # module and the naive code agree (same predictions), and the module is faster.
 # Appends "passed failed" to build/test-summary.
 set -u
+. port/counts.sh
 out=$1
 res=$(awk '
     { v[$1] = $2 }
@@ -19,6 +20,6 @@ p=$(echo "$res" | awk '$1 == "checks" { print $2 }')
 f=$(echo "$res" | awk '$1 == "checks" { print $3 }')
 echo "[host.double] osf-bench: $(grep -E 'ns_per_call_16|naive_ratio' "$out" | tr '\n' ' ')"
 echo "[host.double] bench checks: $p passed, $f failed"
-mkdir -p build
-echo "$p $f" >> build/test-summary
+pass=$p fail=$f
+append_summary
 [ "$f" -eq 0 ]

@@ -4,13 +4,10 @@
 # (build/host-<kind>/target-suite). Appends "passed failed" to build/test-summary, with the
 # counts of those host runs themselves.
 set -u
+. port/counts.sh
 pass=0 fail=0
 for log in build/host-*/target-suite/test_target.log; do
-    [ -f "$log" ] || continue
-    line=$(grep -E '^test_target: [0-9]+ passed, [0-9]+ failed$' "$log" | tail -n 1)
-    p=$(echo "$line" | sed -E 's/.*: ([0-9]+) passed, ([0-9]+) failed/\1/')
-    f=$(echo "$line" | sed -E 's/.*: ([0-9]+) passed, ([0-9]+) failed/\2/')
-    pass=$((pass + ${p:-0})); fail=$((fail + ${f:-1}))
+    [ -f "$log" ] && add_counts "$log"
 done
 for pair in "$@"; do
     tk=${pair%%:*} kind=${pair##*:}
@@ -26,6 +23,5 @@ for pair in "$@"; do
         fail=$((fail + 1))
     fi
 done
-mkdir -p build
-echo "$pass $fail" >> build/test-summary
+append_summary
 [ "$fail" -eq 0 ]

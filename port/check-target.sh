@@ -3,14 +3,12 @@
 # logs (already passed, see run-suite.sh) counted, the module-alone link (alone-link.sh) and
 # the budgets (check-budgets.awk). Appends "passed failed" to build/test-summary.
 set -u
+. port/counts.sh
 key=$1 dir=$2 budgets=$3
 shift 3
 pass=0 fail=0
 for log in "$@"; do
-    line=$(grep -E '^[A-Za-z0-9_.-]+: [0-9]+ passed, [0-9]+ failed$' "$log" | tail -n 1)
-    p=$(echo "$line" | sed -E 's/.*: ([0-9]+) passed, ([0-9]+) failed/\1/')
-    f=$(echo "$line" | sed -E 's/.*: ([0-9]+) passed, ([0-9]+) failed/\2/')
-    pass=$((pass + ${p:-0})); fail=$((fail + ${f:-1}))
+    add_counts "$log"
 done
 if [ -f "$dir/alone.txt" ]; then # written by alone-link.sh only when it passed
     pass=$((pass + 1))
@@ -28,8 +26,7 @@ bp=$(echo "$out" | awk '$1 == "checks" { print $2 }')
 bf=$(echo "$out" | awk '$1 == "checks" { print $3 }')
 bo=$(echo "$out" | awk '$1 == "checks" { print $4 }')
 pass=$((pass + ${bp:-0})); fail=$((fail + ${bf:-1}))
-mkdir -p build
-echo "$pass $fail" >> build/test-summary
+append_summary
 [ "${bo:-0}" -gt 0 ] && pend=", $bo pending over budget (see above)" || pend=""
 echo "[$key] target checks: $pass passed, $fail failed$pend"
 [ "$fail" -eq 0 ]

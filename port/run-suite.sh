@@ -4,11 +4,12 @@
 # The log is written under a temporary name and renamed only on success, so make reruns
 # a failure.
 set -u
+. port/counts.sh
 log=$1 key=$2
 tmp=$log.$$.tmp # unique: other make runs may share the tree
 shift 2
 if timeout "${PORT_TIMEOUT:-300}" "$@" >"$tmp" 2>&1; then rc=0; else rc=$?; fi
-line=$(grep -E '^[A-Za-z0-9_.-]+: [0-9]+ passed, [0-9]+ failed$' "$tmp" | tail -n 1)
+line=$(summary_line "$tmp")
 case "$rc:$line" in
 0:*": "*" passed, 0 failed")
     echo "[$key] $line"

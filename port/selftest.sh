@@ -2,6 +2,7 @@
 # selftest.sh - the target checkers can fail: each is fed a case it must reject (and one
 # it must accept). Appends "passed failed" to build/test-summary.
 set -u
+. port/counts.sh
 dir=build/port-selftest
 rm -rf "$dir" && mkdir -p "$dir"
 pass=0 fail=0
@@ -65,6 +66,5 @@ sh port/alone-link.sh "$dir/n.txt" selftest $cc "$arch" "$dir/n.o" >"$dir/n.log"
     [ "$(cat "$dir/n.txt")" = alone ] && ok || bad "alone-link: a self-contained module refused"
 
 echo "[port] checker self-tests: $pass passed, $fail failed"
-mkdir -p build
-echo "$pass $fail" >> build/test-summary
+append_summary
 [ "$fail" -eq 0 ]
