@@ -13,15 +13,16 @@
  *   naive_ratio                     naive_ns_per_call_16 / ns_per_call_16
  *   naive_max_rel_diff              largest relative F_max difference osf vs naive over
  *                                   the inputs (both compute the same thing)
- * osf and naive samples alternate, so drifts in clock speed hit both alike.
+ * osf and naive samples alternate, so drifts in clock speed hit both alike. Time comes from
+ * the host port's counter (port/osf_port.h: ns of CLOCK_MONOTONIC).
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "osf_host.h"
 #include "osf_kind.h"
+#include "osf_port.h"
 
 #define NPROF 16
 #define NPROF_SMALL 8
@@ -127,35 +128,30 @@ static double naive_predict(double v, double rho, double gamma, double *fmax_out
     return sum / NPROF + fmin;
 }
 
-static double now_ns(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
-}
-
 /* Mean ns per call over `calls` calls cycling through the inputs. */
 static double time_osf(const osf_table *t, int calls)
 {
-    double t0 = now_ns(), acc = 0.0;
+    uint32_t t0 = osf_port_counter();
+    double acc = 0.0;
     int i;
     for (i = 0; i < calls; i++) {
         (void)osf_predict(t, &in_osf[i % NIN], &res);
         acc += osfh_d_force(res.envelope.max);
     }
     sink = acc;
-    return (now_ns() - t0) / calls;
+    return (double)osf_port_elapsed(t0, osf_port_counter()) / calls;
 }
 
 static double time_naive(int calls)
 {
-    double t0 = now_ns(), acc = 0.0, fm;
+    uint32_t t0 = osf_port_counter();
+    double acc = 0.0, fm;
     int i;
     for (i = 0; i < calls; i++) {
         acc += naive_predict(in_v[i % NIN], in_rho[i % NIN], in_gamma[i % NIN], &fm);
     }
     sink = acc;
-    return (now_ns() - t0) / calls;
+    return (double)osf_port_elapsed(t0, osf_port_counter()) / calls;
 }
 
 static int cmp(const void *a, const void *b)
@@ -202,6 +198,7 @@ int main(int argc, char **argv)
         }
     }
     make_tables();
+    osf_port_counter_init();
     for (i = 0; i < NIN; i++) {
         double fm, got;
         osf_status st = osf_predict(&tab16, &in_osf[i], &res);

@@ -241,6 +241,13 @@ bench-targets: $(addprefix port-bench-,$(PORT_PAIR_NAMES))
 # ---- host: osf-bench (host_sim/bench.c), ns per call against a naive baseline ----------
 HOST_TOOLS += $(BUILD)/bin/osf-bench
 PORT_BENCH_HOST := build/host-double/bin/osf-bench
+# it times with the host port's counter (port/host/osf_port.c)
+$(BUILD)/obj/host/bench.o: HOST_CFLAGS += -Iport
+$(BUILD)/obj/host/bench.o: port/osf_port.h
+$(BUILD)/bin/osf-bench: $(BUILD)/obj/port/osf_port.o
+$(BUILD)/obj/port/osf_port.o: port/host/osf_port.c port/osf_port.h
+	@mkdir -p $(@D)
+	$(HOST_CC) $(HOST_CFLAGS) -Iport $(OPT) -c $< -o $@
 
 bench-host:
 	+@$(MAKE) --no-print-directory -s TARGET=host NUMERIC=double $(PORT_BENCH_HOST) >/dev/null
