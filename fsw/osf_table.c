@@ -176,31 +176,49 @@ static bool envelope_z_ok(const osf_table *t, const osf_profile *p)
     return z_lo >= OSF_R(OSF_Z_HARD_MIN) && z_hi <= OSF_R(OSF_Z_HARD_MAX);
 }
 
-osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *bad)
+/* Check n binary64 fields (finite, in range); *bad_index names the first that fails. */
+static osf_status check_fields(const uint8_t *f64, const range *r, uint32_t n,
+                               uint32_t *bad_index)
 {
-    osf_param v[H_F64_COUNT];
     uint32_t i;
-
-    for (i = 0u; i < H_F64_COUNT; i++) {
-        osf_status st = field(f64, 8u * i, &header_range[i], &v[i]);
+    for (i = 0u; i < n; i++) {
+        osf_param v;
+        osf_status st = field(f64, 8u * i, &r[i], &v);
         if (st != OSF_OK) {
-            *bad = (osf_field)((uint32_t)OSF_FIELD_G + i);
+            *bad_index = i;
             return st;
         }
     }
-    t->g = v[0];
-    t->mass = v[1];
-    t->inv_mass = v[2];
-    t->rm_cutoff = v[3];
-    t->rm_lo = v[4]; /* factors until the profiles give the tested range */
-    t->rm_hi = v[5];
-    t->z_fit_min = v[6];
-    t->z_fit_max = v[7];
-    t->v_i_min = v[8];
-    t->v_i_max = v[9];
-    t->rho_min = v[10];
-    t->rho_max = v[11];
-    t->gamma_max = v[12];
+    return OSF_OK;
+}
+
+/* Field i of a block that check_fields accepted (decoded again: no staging array). */
+static osf_param dec(const uint8_t *f64, uint32_t i)
+{
+    return osf__f64_decode(osf__rd_u64(f64 + 8u * i));
+}
+
+osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *bad)
+{
+    uint32_t bi = 0u;
+    osf_status st = check_fields(f64, header_range, H_F64_COUNT, &bi);
+    if (st != OSF_OK) {
+        *bad = (osf_field)((uint32_t)OSF_FIELD_G + bi);
+        return st;
+    }
+    t->g = dec(f64, 0u);
+    t->mass = dec(f64, 1u);
+    t->inv_mass = dec(f64, 2u);
+    t->rm_cutoff = dec(f64, 3u);
+    t->rm_lo = dec(f64, 4u); /* factors until the profiles give the tested range */
+    t->rm_hi = dec(f64, 5u);
+    t->z_fit_min = dec(f64, 6u);
+    t->z_fit_max = dec(f64, 7u);
+    t->v_i_min = dec(f64, 8u);
+    t->v_i_max = dec(f64, 9u);
+    t->rho_min = dec(f64, 10u);
+    t->rho_max = dec(f64, 11u);
+    t->gamma_max = dec(f64, 12u);
     if (!close_rel(t->mass * t->inv_mass, OSF_R(1.0))) {
         *bad = OSF_FIELD_INV_MASS;
         return OSF_E_FIELD_DERIVED;
@@ -219,30 +237,27 @@ osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *
 osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
                                     const osf_table *t, osf_profile *p, osf_field *bad)
 {
-    osf_param v[OSF_IMAGE_PROFILE_F64];
-    uint32_t i;
+    uint32_t bi = 0u;
+    osf_status st = check_fields(f64, profile_range, OSF_IMAGE_PROFILE_F64, &bi);
 
     (void)hdr_f64; /* double/float: t holds the header in the kind's own type */
-    for (i = 0u; i < OSF_IMAGE_PROFILE_F64; i++) {
-        osf_status st = field(f64, 8u * i, &profile_range[i], &v[i]);
-        if (st != OSF_OK) {
-            *bad = (osf_field)((uint32_t)OSF_FIELD_H + i);
-            return st;
-        }
+    if (st != OSF_OK) {
+        *bad = (osf_field)((uint32_t)OSF_FIELD_H + bi);
+        return st;
     }
-    p->h = v[0];
-    p->d_ref = v[1];
-    p->s = v[2];
-    p->n_fill = v[3];
-    p->i_chute = v[4];
-    p->c_z = v[5];
-    p->s_fb = v[6];
-    p->i_fb = v[7];
-    p->r_m_test = v[8];
-    p->v_i_test = v[9];
-    p->c_k_test = v[10];
-    p->cos_gamma_test = v[11];
-    *bad = derive(t, p, v[12], v[13], v[14], v[15]);
+    p->h = dec(f64, 0u);
+    p->d_ref = dec(f64, 1u);
+    p->s = dec(f64, 2u);
+    p->n_fill = dec(f64, 3u);
+    p->i_chute = dec(f64, 4u);
+    p->c_z = dec(f64, 5u);
+    p->s_fb = dec(f64, 6u);
+    p->i_fb = dec(f64, 7u);
+    p->r_m_test = dec(f64, 8u);
+    p->v_i_test = dec(f64, 9u);
+    p->c_k_test = dec(f64, 10u);
+    p->cos_gamma_test = dec(f64, 11u);
+    *bad = derive(t, p, dec(f64, 12u), dec(f64, 13u), dec(f64, 14u), dec(f64, 15u));
     if (*bad != OSF_FIELD_NONE) {
         return OSF_E_FIELD_DERIVED;
     }
