@@ -175,8 +175,9 @@ $(TB)/tests/%.log: $(TB)/tests/%.elf
 
 # ---- budgets --------------------------------------------------------------------------
 # static stack (call graph), code and data size of the module
+# (and build/<target>-<kind>/stack-paths.txt: the deepest chain of each entry point)
 $(TB)/static.txt: $(PORT_FSW_OBJ) port/static-figures.sh port/stack.awk
-	sh port/static-figures.sh $(PTOOL) $(PKEY) $(PORT_FSW_OBJ) > $@.$$$$.tmp && mv $@.$$$$.tmp $@
+	STACK_PATHS=$(TB)/stack-paths.txt sh port/static-figures.sh $(PTOOL) $(PKEY) $(PORT_FSW_OBJ) > $@.$$$$.tmp && mv $@.$$$$.tmp $@
 
 # the bench under the emulator: hook and measured stack (plain run), exact counts (trace)
 $(TB)/bench.out: $(TB)/bench.elf

@@ -23,7 +23,8 @@ out=$(awk -v key=t.k -f port/check-budgets.awk "$dir/budgets" "$dir/bench")
 echo "$out" | grep -q 'FAIL t.k.b = (missing)' && ok || bad "check-budgets: missing metric not named"
 echo "$out" | grep -q 'OVER t.k.d = 11' && ok || bad "check-budgets: pending budget not shown as OVER"
 
-# stack.awk: a chain a(16) -> b(8) -> c(4), a -> d(40); an outside callee makes it unbounded
+# stack.awk: a(16) calls b(8) -> c(4) and d(40): worst 56 through d; a callee outside
+# the module (memcpy, under c) makes a unbounded
 cat > "$dir/x.ci" <<'C'
 graph: { title: "x.c"
 node: { title: "a" label: "a\nx.c:1:1\n16 bytes (static)" }
@@ -37,10 +38,10 @@ edge: { sourcename: "a" targetname: "d" }
 edge: { sourcename: "c" targetname: "memcpy" }
 C
 got=$(awk -v roots="a d" -f port/stack.awk "$dir/x.ci" | tr '\n' ' ')
-case "$got" in "a unbounded memcpy"*"d 40 ") ok ;; *) bad "stack.awk: got '$got'" ;; esac
+case "$got" in "a unbounded memcpy"*"d 40 d(40) ") ok ;; *) bad "stack.awk: got '$got'" ;; esac
 grep -v memcpy "$dir/x.ci" > "$dir/y.ci"
 got=$(awk -v roots="a" -f port/stack.awk "$dir/y.ci")
-[ "$got" = "a 56" ] && ok || bad "stack.awk: got '$got', want 'a 56'"
+[ "$got" = "a 56 a(16)>d(40)" ] && ok || bad "stack.awk: got '$got', want 'a 56 a(16)>d(40)'"
 
 # alone-link.sh: a module calling memcpy and a 64-bit division is refused; a clean one passes
 cat > "$dir/m.c" <<'M'

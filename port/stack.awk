@@ -4,6 +4,7 @@
 # recursion) call graph of all files given. A callee with no frame anywhere (outside the
 # module, e.g. a libgcc helper) or a dynamic frame makes the figure unbounded: the root
 # prints "unbounded <why>" and the script exits 1. Roots: -v roots="osf_predict ...".
+# Output per root: "<root> <bytes> <deepest chain: f(frame)>g(frame)>...>".
 function q(s, key,    i, t) {       # value of key: "..." in s
     i = index(s, key ": \""); if (i == 0) return ""
     t = substr(s, i + length(key) + 3); return substr(t, 1, index(t, "\"") - 1)
@@ -12,10 +13,14 @@ function worst(f,    k, c, w, best) {
     if (f in memo) return memo[f]
     if (!(f in frame)) { bad = bad " " f "(no frame: outside the module)"; return memo[f] = 0 }
     if (f in onpath) { bad = bad " " f "(recursion)"; return 0 }
-    onpath[f] = 1; best = 0
-    for (k = 1; k <= ncall[f]; k++) { w = worst(callee[f, k]); if (w > best) best = w }
+    onpath[f] = 1; best = 0; deep[f] = ""
+    for (k = 1; k <= ncall[f]; k++) { c = callee[f, k]; w = worst(c); if (w > best) { best = w; deep[f] = c } }
     delete onpath[f]
     return memo[f] = frame[f] + best
+}
+function chain(f,    s) {
+    for (s = ""; f != ""; f = deep[f]) { b = f; sub(/^.*:/, "", b); s = s (s == "" ? "" : ">") b "(" frame[f] ")" }
+    return s
 }
 /^node:/ {
     t = q($0, "title"); l = q($0, "label")
@@ -33,7 +38,7 @@ END {
         for (d in dyn) bad = bad " " d "(dynamic frame)"
         w = worst(f)
         if (f == "") bad = " " r[i] "(not found)"
-        if (bad != "") { printf "%s unbounded%s\n", r[i], bad; status = 1 } else printf "%s %d\n", r[i], w
+        if (bad != "") { printf "%s unbounded%s\n", r[i], bad; status = 1 } else printf "%s %d %s\n", r[i], w, chain(f)
     }
     exit status
 }

@@ -8,6 +8,8 @@
 #   KEY.code_bytes           .text + .rodata (+ .srodata; PowerPC .sdata2 and the const
 #                            pointer tables in .data.rel.ro) of the objects
 #   KEY.data_bytes           .data + .bss (+ .sdata, .sbss)
+# With STACK_PATHS=FILE in the environment, the deepest call chain of each entry point
+# (function(frame bytes)>...) goes to FILE.
 set -u
 tool=$1 key=$2
 shift 2
@@ -20,7 +22,8 @@ if [ -n "$external" ]; then
 fi
 # shellcheck disable=SC2086 # one argument per call-graph file
 awk -v roots="osf_predict osf_table_load osf_profile_at" -f port/stack.awk $ci 2>&1 |
-    awk -v k="$key" -v ext="$external" '{
+    awk -v k="$key" -v ext="$external" -v paths="${STACK_PATHS:-/dev/null}" '{
+        if ($2 ~ /^[0-9]+$/) print $1 " " $2 " " $3 > paths
         n = $1; sub(/^osf_/, "", n); sub(/^table_load$/, "load", n)
         v = (ext != "" || $2 == "unbounded") ? "unbounded" : $2
         print k ".stack_bytes_" n " " v
