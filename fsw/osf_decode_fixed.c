@@ -127,7 +127,7 @@ static fxv fxw_mul(fxv a, fxv b)
 /*
  * Scaling and overflow: restoring division, 64 quotient bits of a.m / b.m with the
  * dividend pre-doubled when a.m < b.m so that the quotient lies in [2^63, 2^64); the
- * partial remainder is kept as a 65-bit (carry, r) pair. Rounded half up.
+ * partial remainder is kept as a 65-bit (carry, r) pair. Rounded half up. b != 0.
  */
 static fxv fxw_div(fxv a, fxv b)
 {
@@ -139,8 +139,8 @@ static fxv fxw_div(fxv a, fxv b)
     uint32_t i;
     fxv out;
 
-    if (a.m == 0u || b.m == 0u) {
-        return fxw_zero(); /* b = 0 is excluded by the caller's range checks */
+    if (a.m == 0u) {
+        return fxw_zero(); /* b != 0: every divisor is a field with a positive lower limit */
     }
     if (r < d) {
         carry = r >> 63;
@@ -156,13 +156,9 @@ static fxv fxw_div(fxv a, fxv b)
         carry = r >> 63;
         r <<= 1;
     }
-    if (carry != 0u || r >= d) { /* 2 x remainder >= divisor: round up */
-        q++;
-        if (q == 0u) {
-            q = TOP_BIT;
-            e++;
-        }
-    }
+    /* 2 x remainder >= divisor: round up. q + 1 cannot wrap: that needs a / d >= 2 - 2^-64
+     * (or 2a / d after the doubling), i.e. a >= 2d, while a < 2^64 <= 2d. */
+    q += (carry != 0u || r >= d) ? 1u : 0u;
     out.m = q;
     out.e = e;
     out.neg = a.neg ^ b.neg;

@@ -85,7 +85,6 @@ static int32_t field_q(const uint8_t *f64, uint32_t i, uint32_t q)
     return (int32_t)v;
 }
 
-
 /* A precomputed field agrees with its value from the sources: |a - b| <= |b| 2^-30. */
 static bool close_rel(const osf_fxw *a, const osf_fxw *b)
 {
@@ -106,15 +105,13 @@ static bool above(const osf_fxw *a, int64_t bound, uint32_t q)
     return osf__fxw_cmp(a, &b) > 0;
 }
 
-/* round(a 2^q) (ties to even) into *out if it fits int32; false otherwise. */
-static bool narrow(const osf_fxw *a, uint32_t q, int32_t *out)
+/* round(a 2^q) (ties to even) for a value the caller has bounded below 2^31 / 2^q in
+ * magnitude (range table), so the int32 holds it. */
+static int32_t narrow(const osf_fxw *a, uint32_t q)
 {
     int64_t v = 0;
-    if (!osf__fxw_to_q(a, q, &v) || v > INT32_MAX || v < INT32_MIN) {
-        return false;
-    }
-    *out = (int32_t)v;
-    return true;
+    (void)osf__fxw_to_q(a, q, &v); /* fits: bounded by the caller */
+    return (int32_t)v;
 }
 
 osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *bad)
@@ -252,10 +249,11 @@ static osf_status kernel(const uint8_t *hdr_f64, const uint8_t *f64, const osf_t
     osf__fxw_field(hn, f64, PHN);
     osf__fxw_field(y, f64, PC_Z);
     osf__fxw_mul(kz, hn, y); /* k_zc */
-    if (!narrow(kz, OSF_Q_K_ZC, &p->k_zc) || p->k_zc > OSF_FX_K_ZC_MAX) {
+    if (above(kz, OSF_FX_K_ZC_MAX, OSF_Q_K_ZC)) {
         *bad = OSF_FIELD_HN;
         return OSF_E_FIELD_RANGE;
     }
+    p->k_zc = narrow(kz, OSF_Q_K_ZC); /* <= 64 */
     osf__fxw_field(x, f64, PS_1P5);
     osf__fxw_field(y, hdr_f64, HINV_MASS);
     osf__fxw_mul(krm, x, y);
@@ -292,9 +290,10 @@ static osf_status kernel(const uint8_t *hdr_f64, const uint8_t *f64, const osf_t
     osf__fxw_mul(x, x, kzr);
     osf__fxw_sub(x, x, kz);
     osf__fxw_q(y, OSF_FX_Z_HARD_MIN, OSF_Q_RATIO);
-    if (osf__fxw_cmp(x, y) < 0 || !narrow(kz, OSF_FXQ_K_ZG1, &p->k_zg1)) {
-        return OSF_E_ENVELOPE_Z; /* z_lo >= -2 bounds k_zg1 by 18: it fits */
+    if (osf__fxw_cmp(x, y) < 0) {
+        return OSF_E_ENVELOPE_Z;
     }
+    p->k_zg1 = narrow(kz, OSF_FXQ_K_ZG1); /* z_lo >= -2 bounds it by 18 */
 
     /* R_m and A at rho_ref = 2^(1 - rho_shift): x rho_ref / rho_max (<= 2) */
     osf__fxw_q(x, 2, t->rho_shift);
@@ -306,10 +305,11 @@ static osf_status kernel(const uint8_t *hdr_f64, const uint8_t *f64, const osf_t
     osf__fxw_field(x, f64, PCK_PRE);
     osf__fxw_field(y, f64, PS);
     osf__fxw_scale2(y, -1); /* S / 2, exact */
-    if (!narrow(krm, OSF_FXQ_K_RM1, &p->k_rm1) || !narrow(kzr, OSF_FXQ_K_ZR1, &p->k_zr1) ||
-        !narrow(x, OSF_Q_K_CK, &p->k_ck) || !narrow(y, OSF_Q_K_F, &p->k_f)) {
-        return OSF_E_ENVELOPE_Z; /* unreachable: 20, 32, 5, 1000 fit Q26, Q25, Q28, Q21 */
-    }
+    /* bounded by 20, 32, 5 and 1000: they fit Q26, Q25, Q28 and Q21 */
+    p->k_rm1 = narrow(krm, OSF_FXQ_K_RM1);
+    p->k_zr1 = narrow(kzr, OSF_FXQ_K_ZR1);
+    p->k_ck = narrow(x, OSF_Q_K_CK);
+    p->k_f = narrow(y, OSF_Q_K_F);
     return OSF_OK;
 }
 

@@ -195,6 +195,76 @@ static void wide_arith(void)
     printf("measured osf_fxw mul/div/sub: worst relative error vs long double %.3Lg\n", worst);
 }
 
+/* The wide values at their edges: zeros, equal and opposite operands, a rounding that
+ * lands on 2^63 (refused), scaling zero. */
+static long double wv(const osf_fxw *w)
+{
+    return ldexpl((long double)(((uint64_t)w->hi << 32) | w->lo), w->e) * (w->neg ? -1.0L : 1.0L);
+}
+
+static void wide_edges(void)
+{
+    osf_fxw z, a, b, r;
+    int64_t v = 5;
+    osf__fxw_q(&z, 0, 0u);
+    osf__fxw_q(&a, 3, 1u);  /* 1.5 */
+    osf__fxw_q(&b, -5, 2u); /* -1.25 */
+    osf__fxw_mul(&r, &z, &a);
+    OSF_CHECK(wv(&r) == 0.0L, "0 x 1.5 = 0");
+    osf__fxw_mul(&r, &a, &z);
+    OSF_CHECK(wv(&r) == 0.0L, "1.5 x 0 = 0");
+    osf__fxw_mul(&r, &a, &b);
+    OSF_CHECK(wv(&r) == -1.875L, "1.5 x -1.25 = %.20Lg", wv(&r));
+    osf__fxw_div(&r, &z, &a);
+    OSF_CHECK(wv(&r) == 0.0L, "0 / 1.5 = 0");
+    osf__fxw_div(&r, &b, &a);
+    OSF_CHECK(fabsl(wv(&r) + 1.25L / 1.5L) <= 0x1p-62L, "-1.25 / 1.5 = %.20Lg", wv(&r));
+    osf__fxw_sub(&r, &a, &z);
+    OSF_CHECK(wv(&r) == 1.5L, "1.5 - 0 = 1.5");
+    osf__fxw_sub(&r, &z, &a);
+    OSF_CHECK(wv(&r) == -1.5L, "0 - 1.5 = -1.5");
+    osf__fxw_sub(&r, &a, &a);
+    OSF_CHECK(wv(&r) == 0.0L, "1.5 - 1.5 = 0");
+    osf__fxw_sub(&r, &a, &b);
+    OSF_CHECK(wv(&r) == 2.75L, "1.5 - -1.25 = %.20Lg", wv(&r));
+    osf__fxw_sub(&r, &b, &a);
+    OSF_CHECK(wv(&r) == -2.75L, "-1.25 - 1.5 = %.20Lg", wv(&r));
+    OSF_CHECK(osf__fxw_cmp(&z, &z) == 0 && osf__fxw_cmp(&a, &a) == 0 && osf__fxw_cmp(&b, &b) == 0,
+              "cmp of equal values");
+    OSF_CHECK(osf__fxw_cmp(&z, &a) == -1 && osf__fxw_cmp(&a, &z) == 1 && osf__fxw_cmp(&z, &b) == 1 &&
+                  osf__fxw_cmp(&b, &z) == -1 && osf__fxw_cmp(&b, &a) == -1,
+              "cmp across zero and sign");
+    {
+        osf_fxw c;
+        osf__fxw_q(&c, -1, 0u); /* -1 > -1.25: same sign, smaller magnitude */
+        OSF_CHECK(osf__fxw_cmp(&c, &b) == 1 && osf__fxw_cmp(&b, &c) == -1, "cmp of negatives");
+        osf__fxw_q(&c, 7, 3u); /* 0.875 vs 1.5: exponent decides */
+        OSF_CHECK(osf__fxw_cmp(&c, &a) == -1, "cmp by exponent");
+        osf__fxw_q(&c, 13, 3u); /* 1.625 vs 1.5: same exponent, mantissa decides */
+        OSF_CHECK(osf__fxw_cmp(&c, &a) == 1 && osf__fxw_cmp(&a, &c) == -1, "cmp by mantissa");
+    }
+    r = z;
+    osf__fxw_scale2(&r, 5);
+    OSF_CHECK(wv(&r) == 0.0L && r.hi == 0u && r.lo == 0u, "0 x 2^5 stays 0");
+    r = a;
+    osf__fxw_scale2(&r, -3);
+    OSF_CHECK(wv(&r) == 0.1875L, "1.5 x 2^-3");
+    OSF_CHECK(osf__fxw_to_q(&z, 40u, &v) && v == 0, "0 to Q40");
+    /* (2^32 + 1)(2^32 - 1) / 2 = 2^63 - 1/2: rounds (tie, to even) to 2^63, refused */
+    {
+        osf_fxw p, q2;
+        osf__fxw_q(&p, (INT64_C(1) << 32) + 1, 0u);
+        osf__fxw_q(&q2, (INT64_C(1) << 32) - 1, 0u);
+        osf__fxw_mul(&r, &p, &q2);
+        osf__fxw_scale2(&r, -1);
+        v = 7;
+        OSF_CHECK(!osf__fxw_to_q(&r, 0u, &v) && v == 7, "2^63 - 1/2 rounds to 2^63: refused");
+        osf__fxw_scale2(&r, -1);
+        OSF_CHECK(osf__fxw_to_q(&r, 0u, &v) && v == INT64_C(1) << 62,
+                  "2^62 - 1/4 rounds to 2^62: got %lld", (long long)v);
+    }
+}
+
 static void table_fields(const char *name, const uint8_t *img, size_t len)
 {
     static osf_table t;
@@ -383,6 +453,34 @@ static void validator(void)
     OSF_CHECK(st == OSF_E_FIELD_RANGE && d.field == OSF_FIELD_C_Z, "c_z subnormal: %s",
               osf_status_name(st));
 
+    /* rm_hi = 100 x 0.5 = 50, beyond Q26's 32 in the fixed kind's flag copy: R_m <= 10
+     * must still not be flagged as extrapolated above */
+    t = base;
+    t.rm_ext_hi = 100.0;
+    t.p[0].r_m_test = 0.5;
+    st = load_of(&t, &d);
+    OSF_CHECK(st == OSF_OK, "rm_ext_hi 100: %s", osf_status_name(st));
+    if (st == OSF_OK) {
+        static osf_table tt;
+        static uint8_t img2[OSF_IMAGE_MAX_BYTES];
+        osf_profile_result pr;
+        osf_input in;
+        size_t len2 = osfh_image_encode(&t, img2, sizeof img2);
+        (void)osf_table_load(img2, len2, &tt, &d);
+        in.v_i_mps = osfh_speed(100.0);
+        in.rho_kgpm3 = osfh_density(0.5);
+        in.gamma_from_vertical_rad = osfh_angle(0.0);
+        st = osf_profile_at(&tt, 0, &in, osfh_ratio(9.0), &pr);
+        OSF_CHECK(st == OSF_E_Z_RANGE ||
+                      (st == OSF_OK && (pr.flags & OSF_FLAG_RM_EXTRAPOLATED) == 0u),
+                  "R_m 9 under rm_hi 50: %s flags %u", osf_status_name(st), (unsigned)pr.flags);
+        st = osf_profile_at(&tt, 0, &in, osfh_ratio(0.5), &pr);
+        OSF_CHECK(st == OSF_OK && (pr.flags & OSF_FLAG_RM_EXTRAPOLATED) == 0u,
+                  "R_m 0.5 inside [0.25, 50]: %s flags %u", osf_status_name(st), (unsigned)pr.flags);
+        st = osf_profile_at(&tt, 0, &in, osfh_ratio(0.1), &pr);
+        OSF_CHECK(st == OSF_OK && (pr.flags & OSF_FLAG_RM_EXTRAPOLATED) != 0u,
+                  "R_m 0.1 below rm_lo 0.25: %s flags %u", osf_status_name(st), (unsigned)pr.flags);
+    }
     /* S = 0.05 m^2: inside the double limits, under the fixed kind's 0.1 */
     t = base;
     t.p[0].s = 0.05;
@@ -526,6 +624,7 @@ int main(int argc, char **argv)
     }
 #if defined(OSF_NUMERIC_FIXED)
     wide_arith();
+    wide_edges();
 #endif
     validator();
     printf("measured %s decode: %lu binary64 patterns compared with the double decode\n",
