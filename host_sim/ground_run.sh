@@ -61,6 +61,9 @@ gp "mains='$out/mains_report.csv'; drogues='$out/drogues_report.csv'; out='$g/jz
     jz.gp "$g/jz.png"
 gp "mains='$g/closed_loop_mains.csv'; drogues='$g/closed_loop_drogues.csv'; out='$g/closed_loop.png'" \
     closed_loop.gp "$g/closed_loop.png"
+"$bin/osf-sim" --stage mains --write-q --trace "$g/sim_mains_q.csv" --meta "$g/sim_mains_q_meta.csv" > /dev/null
+gp "trace='$g/sim_mains_q.csv'; report='$g/sim_mains_trace_report.csv'; n=3; out='$g/trace_mains.png'; ttl='Simulated mains drop (osf-sim): riser loads, corrected drag, t_i and t_f found by osf-trace'" \
+    trace.gp "$g/trace_mains.png"
 
 say
 say "== Monte Carlo: mains table ($out/mains.osft), 3 members, 10^6 samples"

@@ -1,9 +1,8 @@
 # C_k vs R_m extrapolation families with their test points (paper Figs. 7 and 9).
-# gnuplot -e "curves='C.dat'; points='P.dat'; data='RM_CK.dat' (r_m c_k of every drop-test row); out='F.png'; ttl='...';
-#             xmin=1e-3" ck_rm.gp
+# gnuplot -e "curves='C.dat'; points='P.dat'; data='RM_CK.dat'; out='F.png'; ttl='...';
+#             xmin=1e-3" ck_rm.gp      (RM_CK.dat: "r_m c_k" of every drop-test row)
 load dir.'/term.gp'
-stats curves using 1 nooutput
-n = STATS_blocks
+n = int(system(sprintf("grep -c '^r_m ' '%s'", curves)))
 set title ttl
 set logscale x
 set xrange [xmin:0.1]
