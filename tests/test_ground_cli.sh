@@ -67,6 +67,13 @@ check '[ $? -eq 2 ]' "missing --out refused"
 echo keep > "$d/keep.csv"
 "$bin/osf-trace" --trace "$d/bad_short.csv" --meta "$d/mm.csv" --units us --out "$d/keep.csv" 2>/dev/null
 check '[ "$(cat "$d/keep.csv")" = keep ]' "failed run leaves the old output intact"
+# the same drop written with q instead of v: the same summary (to print precision)
+"$bin/osf-sim" --stage mains --units us --write-q --trace "$d/mq.csv" --meta "$d/mmq.csv" > /dev/null 2>&1
+"$bin/osf-trace" --trace "$d/mq.csv" --meta "$d/mmq.csv" --units us --out "$d/msq.csv" 2> /dev/null
+check '[ $? -eq 0 ] && head -n 1 "$d/mq.csv" | grep -q "^t,q,"' "osf-trace on a q trace"
+check 'paste -d, "$d/ms.csv" "$d/msq.csv" | awk -F, "NR > 1 { for (i = 3; i <= 13; i++) { if (\$i == \"NGD\") continue; r = \$i / \$(i + 13) - 1; if (r < -1e-5 || r > 1e-5) exit 1 } }"' \
+    "q and v traces give the same summary"
+
 # 4. osf-curves and osf-mc on the table of step 1
 "$bin/osf-curves" --table "$d/m.osft" --r-m-min 1e-3 --n 20 --out "$d/c.dat" --points-out "$d/p.dat" > "$d/curves.out" 2>&1
 check '[ $? -eq 0 ]' "osf-curves: $(cat "$d/curves.out")"
