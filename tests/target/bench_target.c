@@ -3,12 +3,14 @@
  *
  * Pass 1 brackets every measured call with osf_bench_mark(); port/insn-count.awk counts,
  * in QEMU's one-line-per-instruction trace, the instructions executed inside the flight
- * module between consecutive marks. Call order (port/insn-count.awk relies on it):
+ * module (and any libgcc helper it calls) between consecutive marks. Call order
+ * (port/bench-metrics.awk relies on it):
  *   call 0: osf_table_load(osft_t16)       call 1: osf_table_load(osft_t8)
  *   call 2+2i: osf_predict(t16, input i)   call 3+2i: osf_predict(t8, input i)
  * Pass 2 runs the same calls between two reads of the port's counter (osf_port.h) and
- * prints the differences ("hook" lines): cycles on hardware, instructions on QEMU RV32
- * with -icount shift=0 (a cross-check of the trace count).
+ * prints the differences ("hook" lines): cycles on hardware; under QEMU with -icount
+ * shift=0, instructions (RV32 mcycle) or instructions / 40 (Cortex-M SysTick), a
+ * cross-check of the trace count.
  * Pass 3 paints 4 KiB below the stack pointer, makes each call and reports the deepest
  * word it changed: the measured stack, to hold against the static worst case.
  */
