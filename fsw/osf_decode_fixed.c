@@ -46,27 +46,28 @@ static fxv fxw_zero(void)
 }
 
 /* Shift m left until bit 63 is set (at most 63 steps; m != 0). */
-static fxv normalise(uint64_t m, int32_t e, uint32_t neg)
+static fxv normalise(uint64_t m_in, int32_t e_in, uint32_t neg)
 {
     fxv r;
     uint32_t i;
-    if (m == 0u) {
+    r.m = m_in;
+    r.e = e_in;
+    r.neg = neg;
+    if (m_in == 0u) {
         return fxw_zero();
     }
-    for (i = 0u; i < 63u && (m & TOP_BIT) == 0u; i++) {
-        m <<= 1;
-        e--;
+    for (i = 0u; i < 63u && (r.m & TOP_BIT) == 0u; i++) {
+        r.m <<= 1;
+        r.e--;
     }
-    r.m = m;
-    r.e = e;
-    r.neg = neg;
     return r;
 }
 
 static fxv fxw_from_f64(uint64_t bits)
 {
     uint32_t neg = (uint32_t)(bits >> 63);
-    int32_t exp = (int32_t)((bits >> 52) & F64_EXP_MASK);
+    uint32_t exp_bits = (uint32_t)(bits >> 52) & F64_EXP_MASK;
+    int32_t exp = (int32_t)exp_bits;
     uint64_t frac = bits & F64_FRAC_MASK;
     if (exp == 0) {
         /* zero (either sign: +0) or subnormal: frac 2^-1074 */
@@ -92,7 +93,14 @@ static fxv fxw_mul(fxv a, fxv b)
     uint64_t a_lo = a.m & 0xFFFFFFFFu;
     uint64_t b_hi = b.m >> 32;
     uint64_t b_lo = b.m & 0xFFFFFFFFu;
-    uint64_t hh, hl, lh, ll, mid, lo, hi, carry;
+    uint64_t hh;
+    uint64_t hl;
+    uint64_t lh;
+    uint64_t ll;
+    uint64_t mid;
+    uint64_t lo;
+    uint64_t hi;
+    uint64_t carry;
     int32_t e;
     fxv r;
 
@@ -176,7 +184,9 @@ static fxv fxw_sub(fxv a, fxv b)
     fxv small = b;
     uint32_t small_neg = b.neg ^ 1u;
     uint32_t big_neg = a.neg;
-    uint64_t mb, ms, m;
+    uint64_t mb;
+    uint64_t ms;
+    uint64_t m;
     uint32_t neg;
     int32_t d;
 
@@ -207,9 +217,21 @@ static fxv fxw_sub(fxv a, fxv b)
 
 static int32_t fxw_cmp(fxv a, fxv b)
 {
-    int32_t mag;
-    int32_t sa = (a.m == 0u) ? 0 : (a.neg != 0u ? -1 : 1);
-    int32_t sb = (b.m == 0u) ? 0 : (b.neg != 0u ? -1 : 1);
+    int32_t mag = 0;
+    int32_t sa = 0;
+    int32_t sb = 0;
+    if (a.m != 0u) {
+        sa = 1;
+        if (a.neg != 0u) {
+            sa = -1;
+        }
+    }
+    if (b.m != 0u) {
+        sb = 1;
+        if (b.neg != 0u) {
+            sb = -1;
+        }
+    }
     if (sa != sb) {
         return (sa < sb) ? -1 : 1;
     }
@@ -217,11 +239,17 @@ static int32_t fxw_cmp(fxv a, fxv b)
         return 0;
     }
     if (a.e != b.e) {
-        mag = (a.e < b.e) ? -1 : 1;
+        mag = 1;
+        if (a.e < b.e) {
+            mag = -1;
+        }
     } else if (a.m != b.m) {
-        mag = (a.m < b.m) ? -1 : 1;
+        mag = 1;
+        if (a.m < b.m) {
+            mag = -1;
+        }
     } else {
-        mag = 0;
+        /* equal magnitudes: mag stays 0 */
     }
     return sa * mag;
 }
@@ -234,7 +262,9 @@ static int32_t fxw_cmp(fxv a, fxv b)
 static bool fxw_to_q(fxv a, uint32_t q, int64_t *out)
 {
     int64_t sh;
-    uint64_t keep, rem, half;
+    uint64_t keep;
+    uint64_t rem;
+    uint64_t half;
     uint32_t n;
     if (a.m == 0u) {
         *out = 0;

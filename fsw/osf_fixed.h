@@ -179,7 +179,9 @@
 static inline int64_t osf__fx_rnd(int64_t x, uint32_t n)
 {
     uint64_t u = (uint64_t)x + (UINT64_C(1) << (n - 1u)) + (UINT64_C(1) << 63);
-    return (int64_t)(u >> n) - (int64_t)(UINT64_C(1) << (63u - n));
+    uint64_t q = u >> n;                          /* < 2^63 for n >= 1 */
+    uint64_t bias = UINT64_C(1) << (63u - n);
+    return (int64_t)q - (int64_t)bias;
 }
 
 /* Scaling and overflow: round(a b / 2^n); a b is exact in int64 (|a b| <= 2^62). */
@@ -200,9 +202,10 @@ static inline uint64_t osf__fx_mulu(uint64_t a, uint32_t b, uint32_t n)
     uint64_t lo = (mid << 32) | (p_lo & 0xFFFFFFFFu);
     uint64_t hi = (p_hi >> 32) + (mid >> 32);
     uint64_t half = UINT64_C(1) << (n - 1u);
+    uint32_t up = 64u - n;
     lo += half;
     hi += (lo < half) ? 1u : 0u;
-    return (hi << (64u - n)) | (lo >> n);
+    return (hi << up) | (lo >> n);
 }
 
 /* Scaling and overflow: round(a b / 2^n) for signed a (|a| <= 2^63) and b, through the

@@ -12,8 +12,8 @@
 int64_t osf__fx_mul64(int64_t a, int32_t b, uint32_t n)
 {
     uint64_t ua = (a < 0) ? (0u - (uint64_t)a) : (uint64_t)a;
-    uint64_t ub = (b < 0) ? (uint64_t)(0u - (uint32_t)b) : (uint64_t)(uint32_t)b;
-    uint64_t r = osf__fx_mulu(ua, (uint32_t)ub, n); /* |result| < 2^62 (caller) */
+    uint32_t ub = (b < 0) ? (0u - (uint32_t)b) : (uint32_t)b;
+    uint64_t r = osf__fx_mulu(ua, ub, n); /* |result| < 2^62 (caller) */
     return ((a < 0) != (b < 0)) ? -(int64_t)r : (int64_t)r;
 }
 
@@ -23,12 +23,17 @@ int32_t osf__fx_div_q30(uint32_t a, uint32_t b)
     uint32_t q = 0u;
     uint32_t i;
     for (i = 0u; i < 31u; i++) { /* quotient bits 2^0 .. 2^-30 */
-        uint32_t bit = (rem >= b) ? 1u : 0u;
-        rem -= b & (0u - bit);
+        uint32_t bit = 0u;
+        if (rem >= b) {
+            bit = 1u;
+            rem -= b;
+        }
         q = (q << 1) | bit;
         rem <<= 1; /* rem < b < 2^31 before: < 2^32 */
     }
-    q += (rem >= b) ? 1u : 0u; /* rem is now 2 x remainder: round half up */
+    if (rem >= b) { /* rem is now 2 x remainder: round half up */
+        q++;
+    }
     return (int32_t)q;
 }
 
@@ -48,7 +53,7 @@ int32_t osf__fx_cos_q30(int32_t x_q30)
     int64_t c;    /* Q30 */
     x = (x < OSF_FX_HALF_PI_Q30) ? x : OSF_FX_HALF_PI_Q30;
     x2 = (int64_t)x * (int64_t)x;
-    t = (int32_t)osf__fx_rnd(x2, 2u * OSF_FXQ_UNIT - OSF_FXQ_T);
+    t = (int32_t)osf__fx_rnd(x2, 2 * OSF_FXQ_UNIT - OSF_FXQ_T);
     p = OSF_FX_COS_C5;
     p = OSF_FX_COS_C4 + osf__fx_mul64(p, t, OSF_FXQ_T);
     p = OSF_FX_COS_C3 + osf__fx_mul64(p, t, OSF_FXQ_T);
@@ -106,8 +111,10 @@ static call_terms terms(const osf_table *t, const osf_input *in)
     uint64_t v2 = (uint64_t)v * (uint64_t)v;                     /* Q44 */
     int32_t r = osf__fx_div_q30((uint32_t)t->v_i_min, v);      /* Q30 */
     int32_t r2 = (int32_t)osf__fx_mul(r, r, OSF_FXQ_UNIT);       /* Q30 */
+    uint32_t rho1;                                                /* Q31 */
     c.qv = osf__fx_mulu(v2, (uint32_t)in->rho_kgpm3, OSF_Q_DENSITY);
-    c.rho1 = (int32_t)((uint32_t)in->rho_kgpm3 << t->rho_shift);
+    rho1 = (uint32_t)in->rho_kgpm3 << t->rho_shift; /* < 2^31 */
+    c.rho1 = (int32_t)rho1;
     c.u1 = (int32_t)osf__fx_mul(r2, osf__fx_cos_q30(in->gamma_from_vertical_rad), OSF_FXQ_UNIT);
     return c;
 }
@@ -159,8 +166,10 @@ static inline void eval(const osf_table *t, const osf_profile *p, const call_ter
     out->r_m = r_m;
     out->z = z;
     /* J in (0.1, 4.63]: rounded Q28 -> Q26 in 32 unsigned bits (no wrap below 2^31) */
-    out->j = (osf_ratio)(((uint32_t)j + (1u << (OSF_FXQ_J - OSF_Q_RATIO - 1u))) >>
-                         (OSF_FXQ_J - OSF_Q_RATIO));
+    {
+        uint32_t j26 = ((uint32_t)j + 2u) >> 2u; /* Q28 -> Q26 (OSF_FXQ_J - OSF_Q_RATIO = 2) */
+        out->j = (osf_ratio)j26;
+    }
     out->c_k = (osf_ratio)osf__fx_rnd(ck56, OSF_Q_K_CK + OSF_FXQ_J - OSF_Q_RATIO);
     out->f_max = (osf_force)osf__fx_mulu(qs, ck27, OSF_FXQ_QS + OSF_FXQ_CK_F - OSF_Q_FORCE);
     out->flags = flags_of(t, r_m, z);
@@ -214,13 +223,19 @@ static int64_t mean_of(uint64_t hi, uint32_t lo, uint32_t n)
     uint64_t q = 0u;
     uint32_t rem = 0u;
     uint32_t i;
+    uint32_t tail;
+    uint64_t mean;
     for (i = 0u; i < 4u; i++) {
-        uint32_t cur = (rem << 16) | (uint32_t)((hi >> (48u - 16u * i)) & 0xFFFFu);
+        uint32_t sh = 48u - 16u * i;
+        uint64_t digit = (hi >> sh) & 0xFFFFu;
+        uint32_t cur = (rem << 16) | (uint32_t)digit;
         uint32_t d = cur / n;
         rem = cur - d * n;
         q = (q << 16) | d;
     }
-    return (int64_t)((q << 10) + ((rem << 10) + lo + n / 2u) / n);
+    tail = ((rem << 10) + lo + n / 2u) / n;
+    mean = (q << 10) + tail;
+    return (int64_t)mean;
 }
 
 /*

@@ -33,7 +33,7 @@ static const fx_range header_range[H_F64_COUNT] = {
     {OSF_FX_P_RHO_MIN, OSF_FX_P_RHO_MAX},
     {0, OSF_FX_P_GAMMA_MAX},
 };
-#define HEADER_OPEN ((1u << 3) | (1u << 4) | (1u << 7))
+#define HEADER_OPEN 0x0098u /* bits 3, 4, 7: rm_cutoff, rm_ext_lo, z_fit_max */
 
 /* Profile fields, in osf_field order from OSF_FIELD_H. */
 static const fx_range profile_range[OSF_IMAGE_PROFILE_F64] = {
@@ -54,7 +54,21 @@ static const fx_range profile_range[OSF_IMAGE_PROFILE_F64] = {
     {OSF_FX_P_CK_PRE_MIN, OSF_FX_P_C_K_MAX},     /* ck_prefactor */
     {0, OSF_FX_P_HN_MAX},                        /* hn (open) */
 };
-#define PROFILE_OPEN ((1u << 8) | (1u << 10) | (1u << 12) | (1u << 13) | (1u << 15))
+#define PROFILE_OPEN 0xB500u /* bits 8, 10, 12, 13, 15: r_m_test, c_k_test, sqrt_s, s_1p5, hn */
+
+/* The osf_field of each binary64 field, in image order (for the diagnosis). */
+static const osf_field header_field[H_F64_COUNT] = {
+    OSF_FIELD_G,         OSF_FIELD_MASS,      OSF_FIELD_INV_MASS, OSF_FIELD_RM_CUTOFF,
+    OSF_FIELD_RM_EXT_LO, OSF_FIELD_RM_EXT_HI, OSF_FIELD_Z_FIT_MIN, OSF_FIELD_Z_FIT_MAX,
+    OSF_FIELD_V_I_MIN,   OSF_FIELD_V_I_MAX,   OSF_FIELD_RHO_MIN,  OSF_FIELD_RHO_MAX,
+    OSF_FIELD_GAMMA_MAX,
+};
+static const osf_field profile_field[OSF_IMAGE_PROFILE_F64] = {
+    OSF_FIELD_H,        OSF_FIELD_D_REF,     OSF_FIELD_S,          OSF_FIELD_N_FILL,
+    OSF_FIELD_I_CHUTE,  OSF_FIELD_C_Z,       OSF_FIELD_S_FB,       OSF_FIELD_I_FB,
+    OSF_FIELD_R_M_TEST, OSF_FIELD_V_I_TEST,  OSF_FIELD_C_K_TEST,   OSF_FIELD_COS_GAMMA_TEST,
+    OSF_FIELD_SQRT_S,   OSF_FIELD_S_1P5,     OSF_FIELD_CK_PREFACTOR, OSF_FIELD_HN,
+};
 
 /* Decode field i of a block to Q40 and range-check it there. */
 static osf_status field(const uint8_t *f64, uint32_t i, const fx_range *r, uint32_t open,
@@ -125,7 +139,7 @@ osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *
     for (i = 0u; i < H_F64_COUNT; i++) {
         osf_status st = field(f64, i, &header_range[i], HEADER_OPEN, &v);
         if (st != OSF_OK) {
-            *bad = (osf_field)((uint32_t)OSF_FIELD_G + i);
+            *bad = header_field[i];
             return st;
         }
         if (i < 8u) {
@@ -138,7 +152,8 @@ osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *
     t->rho_max = field_q(f64, 11u, OSF_Q_DENSITY);
     t->gamma_max = field_q(f64, 12u, OSF_Q_ANGLE);
     {
-        osf_fxw a, b;
+        osf_fxw a;
+        osf_fxw b;
         osf__fxw_field(&a, f64, 1u);
         osf__fxw_field(&b, f64, 2u);
         osf__fxw_mul(&a, &a, &b);
@@ -167,11 +182,24 @@ osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *
 }
 
 /* Indices of the header and profile binary64 fields used below. */
-enum { HG = 0, HINV_MASS = 2, HV_MIN = 8, HV_MAX = 9, HRHO_MIN = 10, HRHO_MAX = 11 };
-enum {
-    PH = 0, PD_REF = 1, PS = 2, PN_FILL = 3, PI_CHUTE = 4, PC_Z = 5, PS_FB = 6, PI_FB = 7,
-    PSQRT_S = 12, PS_1P5 = 13, PCK_PRE = 14, PHN = 15
-};
+#define HG 0u
+#define HINV_MASS 2u
+#define HV_MIN 8u
+#define HV_MAX 9u
+#define HRHO_MIN 10u
+#define HRHO_MAX 11u
+#define PH 0u
+#define PD_REF 1u
+#define PS 2u
+#define PN_FILL 3u
+#define PI_CHUTE 4u
+#define PC_Z 5u
+#define PS_FB 6u
+#define PI_FB 7u
+#define PSQRT_S 12u
+#define PS_1P5 13u
+#define PCK_PRE 14u
+#define PHN 15u
 
 /* The 12 stored fields, in image order; the 4 derived ones are only checked. */
 static void store(osf_profile *p, uint32_t i, osf_param v)
@@ -197,7 +225,11 @@ static void store(osf_profile *p, uint32_t i, osf_param v)
  * kind), in wide values. OSF_FIELD_NONE when all agree. */
 static osf_field derived_ok(const uint8_t *f64, osf_fxw *w)
 {
-    osf_fxw *s = &w[0], *sq = &w[1], *x = &w[2], *y = &w[3], *z = &w[4];
+    osf_fxw *s = &w[0];
+    osf_fxw *sq = &w[1];
+    osf_fxw *x = &w[2];
+    osf_fxw *y = &w[3];
+    osf_fxw *z = &w[4];
     osf__fxw_field(s, f64, PS);
     osf__fxw_field(sq, f64, PSQRT_S);
     osf__fxw_mul(x, sq, sq);
@@ -245,7 +277,12 @@ static osf_field derived_ok(const uint8_t *f64, osf_fxw *w)
 static osf_status kernel(const uint8_t *hdr_f64, const uint8_t *f64, const osf_table *t,
                          osf_profile *p, osf_field *bad, osf_fxw *w)
 {
-    osf_fxw *hn = &w[0], *x = &w[1], *y = &w[2], *kz = &w[3], *krm = &w[4], *kzr = &w[5];
+    osf_fxw *hn = &w[0];
+    osf_fxw *x = &w[1];
+    osf_fxw *y = &w[2];
+    osf_fxw *kz = &w[3];
+    osf_fxw *krm = &w[4];
+    osf_fxw *kzr = &w[5];
     osf__fxw_field(hn, f64, PHN);
     osf__fxw_field(y, f64, PC_Z);
     osf__fxw_mul(kz, hn, y); /* k_zc */
@@ -322,7 +359,7 @@ osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
         int64_t v = 0;
         osf_status st = field(f64, i, &profile_range[i], PROFILE_OPEN, &v);
         if (st != OSF_OK) {
-            *bad = (osf_field)((uint32_t)OSF_FIELD_H + i);
+            *bad = profile_field[i];
             return st;
         }
         store(p, i, v);
@@ -354,7 +391,8 @@ void osf__load_rm_range(const uint8_t *f64, osf_table *t)
         rm_max = (x > rm_max) ? x : rm_max;
     }
     {
-        osf_fxw a, b;
+        osf_fxw a;
+        osf_fxw b;
         osf__fxw_q(&a, t->rm_lo, OSF_Q_PARAM);
         osf__fxw_q(&b, rm_min, OSF_Q_PARAM);
         osf__fxw_mul(&a, &a, &b);
