@@ -6,8 +6,8 @@
 set -u
 . port/counts.sh
 pass=0 fail=0
-for log in build/host-*/target-suite/test_target.log; do
-    [ -f "$log" ] && add_counts "$log"
+for kind in $(for pair in "$@"; do echo "${pair##*:}"; done | sort -u); do
+    add_counts "build/host-$kind/target-suite/test_target.log"
 done
 for pair in "$@"; do
     tk=${pair%%:*} kind=${pair##*:}
