@@ -746,6 +746,7 @@ typedef struct {
     double k[OSFG_MAX_MEMBERS], cd[OSFG_MAX_MEMBERS]; /* line stiffness, damping */
     double d_ref[OSFG_MAX_MEMBERS];
     int inflating[OSFG_MAX_MEMBERS];
+    double v_fill[OSFG_MAX_MEMBERS]; /* fill_time model: the payload speed at t_i */
     double m_payload;
 } sim_ctx;
 
@@ -817,7 +818,8 @@ static void deriv(const sim_ctx *x, const double *s, double *ds)
         dj[1] = cj[3];
         dj[2] = (-dq * cj[2] - t * ux) / mc;
         dj[3] = (-dq * cj[3] - t * uz) / mc - c->g;
-        dj[4] = x->inflating[j] ? vc : 0.0;
+        /* distance through the air; or, fill_time model, V_i (t - t_i): fixed n_fill */
+        dj[4] = x->inflating[j] ? (c->fill_time ? x->v_fill[j] : vc) : 0.0;
     }
     ds[0] = s[2];
     ds[1] = s[3];
@@ -986,6 +988,7 @@ int osfg_sim_run(const osfg_sim_cfg *c, osfg_sim_result *res, osfg_trace *tr, ch
                 if (step > 0 && f[j] > tprev[j]) {
                     if (peaked[j] != 0.0) {
                         x.inflating[j] = 1; /* the previous sample was the minimum */
+                        x.v_fill[j] = v;
                         m->t_i = t;
                         m->v_i = v;
                         m->q_i = q;

@@ -172,6 +172,9 @@ typedef struct {
     double dt;          /* integration step, s */
     double dt_out;      /* trace sample spacing, s (multiple of dt) */
     double t_max;       /* give up after, s */
+    int fill_time;      /* 0: drag area grows with distance through the air (default);
+                           1: with V_i (t - t_i), i.e. a fixed fill time n_fill D_ref / V_i
+                           whatever the deceleration (the paper's assumption) */
 } osfg_sim_cfg;
 
 /** The simulator's own record per member (exact event times of its integration). */

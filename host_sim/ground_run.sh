@@ -40,6 +40,20 @@ for st in mains drogues; do
     say
 done
 
+say "== mains again with a fixed fill time (--fill-time: n_fill invariant, the paper's assumption)"
+"$bin/osf-sim" --stage mains --fill-time --trace "$g/sim_mains_ft.csv" \
+    --meta "$g/sim_mains_ft_meta.csv" > /dev/null
+"$bin/osf-trace" --trace "$g/sim_mains_ft.csv" --meta "$g/sim_mains_ft_meta.csv" --units si \
+    --out "$g/sim_mains_ft_summary.csv" 2> /dev/null
+"$bin/osf-tablegen" --drops "$g/sim_mains_ft_summary.csv" --units si --stage mains \
+    --total-mass 9072 --members 3 --v-i-range 20,400 --rho-range 0.1,1.3 \
+    --gamma-max 1.5707963267948966 --table "$g/sim_mains_ft.osft" --quiet
+"$bin/osf-sim" --stage mains --fill-time --table "$g/sim_mains_ft.osft" \
+    --sweep-alt 500,1000,2000,3000,4000,5000,6000,7000,8000,9000,10000,11000 \
+    --sweep-v 0.7,0.85,1,1.15,1.3 --sweep-mass 0.5,0.7,1 \
+    --report "$g/closed_loop_mains_filltime.csv" | sed 's/^/   /'
+say
+
 say "== figures"
 gp() { gnuplot -e "dir='$plots'; $1" "$plots/$2"; say "   $3"; }
 "$bin/osf-curves" --table "$out/mains.osft" --r-m-min 1e-3 --out "$g/fig7_curves.dat" \

@@ -6,8 +6,8 @@
  * One drop:
  *   osf-sim --stage mains|drogues [--alt M] [--v0 MPS] [--gamma RAD] [--total-mass KG]
  *           [--rho-scale X] [--fill-dist X] [--s-fb M2] [--g G] [--dt S] [--dt-out S]
- *           [--units si|us] [--write-q] [--trace T.csv --meta M.csv] [--truth TRUTH.csv]
- *           [--table T.osft]
+ *           [--units si|us] [--write-q] [--fill-time] [--trace T.csv --meta M.csv]
+ *           [--truth TRUTH.csv] [--table T.osft]
  * Closed loop (sweep of line-stretch conditions, flight module at line stretch):
  *   osf-sim --stage S --table T.osft --sweep-alt A1,A2,.. [--sweep-v V1,V2,..]
  *           [--sweep-mass X1,X2,..] --report CLOSED.csv
@@ -40,6 +40,7 @@ static void usage(FILE *f)
             "usage: osf-sim --stage mains|drogues [--alt M] [--v0 MPS] [--gamma RAD]\n"
             "               [--total-mass KG] [--rho-scale X] [--fill-dist X] [--s-fb M2]\n"
             "               [--g G] [--dt S] [--dt-out S] [--units si|us] [--write-q]\n"
+            "               [--fill-time]\n"
             "               [--trace T.csv --meta M.csv] [--truth TRUTH.csv] [--table T.osft]\n"
             "       osf-sim --stage S --table T.osft --sweep-alt A1,A2,... [--sweep-v X1,...]\n"
             "               [--sweep-mass X1,...] --report CLOSED.csv\n");
@@ -365,7 +366,7 @@ int main(int argc, char **argv)
     osfg_sim_cfg c;
     double x, fill = -1.0, alt = -1.0, v0 = -1.0, gam = -1.0, mass = -1.0, rs = -1.0,
               sfb = -1.0, g = -1.0, dt = -1.0, dto = -1.0;
-    int i, u = OSFG_SI;
+    int i, u = OSFG_SI, fill_time = 0;
     size_t j;
     memset(&op, 0, sizeof(op));
     op.stage = "mains";
@@ -379,6 +380,10 @@ int main(int argc, char **argv)
         }
         if (strcmp(a, "--write-q") == 0) {
             op.write_q = 1;
+            continue;
+        }
+        if (strcmp(a, "--fill-time") == 0) {
+            fill_time = 1;
             continue;
         }
         if (v == NULL) {
@@ -450,6 +455,7 @@ int main(int argc, char **argv)
     if (g >= 0.0) c.g = g;
     if (dt > 0.0) c.dt = dt;
     if (dto > 0.0) c.dt_out = dto;
+    c.fill_time = fill_time;
     if (fill > 0.0) {
         for (j = 0; j < c.nmem; j++) {
             c.mem[j].fill_dist = fill;

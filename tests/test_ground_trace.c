@@ -403,6 +403,21 @@ static void test_preset_round_trip(void)
         }
         osfg_trace_free(&tr);
     }
+    /* --fill-time: full open exactly fill_dist D_ref / V_i after t_i, whatever the
+     * deceleration (the distance model takes longer when the drop decelerates) */
+    for (k = 0; k < 2; k++) {
+        OSF_CHECK(osfg_sim_preset(&c, stage[k]) == 0, "preset");
+        c.fill_time = 1;
+        OSF_CHECK(osfg_sim_run(&c, &r, NULL, err) == 0, "sim: %s", err);
+        for (j = 0; j < c.nmem; j++) {
+            const osfg_sim_member *m = &c.mem[j];
+            double dref = sqrt(m->reefing_ratio) * m->d_0;
+            double xi_end = 1.0 + (m->overshoot > 0.0 ? m->overshoot_len : 0.0);
+            OSF_CHECK_NEAR((r.m[j].t_full - r.m[j].t_i) * r.m[j].v_i / dref / (m->fill_dist * xi_end),
+                           1.0, 1.5 * c.dt / (r.m[j].t_full - r.m[j].t_i),
+                           "fill-time model: full open at the set n_fill (to one step)");
+        }
+    }
     /* bad configuration: refused with the reason */
     OSF_CHECK(osfg_sim_preset(&c, "mains") == 0, "preset");
     c.total_mass = 100.0;
