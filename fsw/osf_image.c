@@ -37,7 +37,7 @@ uint32_t osf__crc32(const uint8_t *data, size_t len)
 }
 
 #define F64_EXP_MASK 0x7FFu
-#define F64_FRAC_MASK 0x000FFFFFFFFFFFFFull
+#define F64_FRAC_MASK 0x000FFFFFFFFFFFFFULL
 
 bool osf__f64_is_nonfinite(uint64_t bits)
 {
@@ -66,7 +66,7 @@ osf_param osf__f64_decode(uint64_t bits)
 static uint32_t f64_to_f32_bits(uint64_t bits)
 {
     uint32_t sign = (uint32_t)(bits >> 63) << 31;
-    int32_t exp = (int32_t)((bits >> 52) & F64_EXP_MASK);
+    int32_t exp = (int32_t)(uint32_t)((bits >> 52) & F64_EXP_MASK);
     uint64_t sig = bits & F64_FRAC_MASK;
     int32_t biased;
     uint32_t shift;
@@ -81,7 +81,7 @@ static uint32_t f64_to_f32_bits(uint64_t bits)
         /* binary64 subnormal: far below binary32's range, rounds to zero */
         return sign;
     }
-    sig |= 1ull << 52;
+    sig |= 1ULL << 52;
     biased = exp - 1023 + 127;
     if (biased >= 255) {
         return sign | 0x7F800000u;
@@ -96,8 +96,8 @@ static uint32_t f64_to_f32_bits(uint64_t bits)
         biased = 0;
     }
     keep = sig >> shift;
-    rem = sig & ((1ull << shift) - 1u);
-    half = 1ull << (shift - 1u);
+    rem = sig & ((1ULL << shift) - 1u);
+    half = 1ULL << (shift - 1u);
     if (rem > half || (rem == half && (keep & 1u) != 0u)) {
         keep++;
     }
@@ -105,7 +105,7 @@ static uint32_t f64_to_f32_bits(uint64_t bits)
         /* subnormal; a carry into bit 23 yields the smallest normal, as it should */
         return sign | (uint32_t)keep;
     }
-    if (keep == (1ull << 24)) {
+    if (keep == (1ULL << 24)) {
         keep >>= 1;
         biased++;
         if (biased >= 255) {

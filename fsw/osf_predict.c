@@ -193,18 +193,23 @@ osf_status osf_profile_at(const osf_table *table, uint32_t index, const osf_inpu
 }
 
 /*
- * Horner in x^2 (see osf_internal.h for the fit and its error). At x >= pi/2 the result
- * is exactly 0, so horizontal flight reduces Eq. 10 to Eqs. 5b/6b without residue.
+ * Horner in x^2 (see osf_internal.h for the fit and its error). x is clamped to
+ * [0, pi/2] and the result to >= 0: the fit dips below 0 in the last 2.2e-10 rad before
+ * pi/2 and is negative at pi/2 itself in both real kinds, so x >= pi/2 gives exactly 0
+ * and horizontal flight reduces Eq. 10 to Eqs. 5b/6b without residue.
  */
 osf_ratio osf_cos(osf_angle x)
 {
     osf_real a = (x > OSF_R(0.0)) ? x : OSF_R(0.0);
-    osf_real t = a * a;
-    osf_real c = OSF_R(OSF_COS_C0) +
-                 t * (OSF_R(OSF_COS_C1) +
-                      t * (OSF_R(OSF_COS_C2) +
-                           t * (OSF_R(OSF_COS_C3) + t * (OSF_R(OSF_COS_C4) + t * OSF_R(OSF_COS_C5)))));
-    return (a < OSF_R(OSF_HALF_PI)) ? c : OSF_R(0.0);
+    osf_real t;
+    osf_real c;
+    a = (a < OSF_R(OSF_HALF_PI)) ? a : OSF_R(OSF_HALF_PI);
+    t = a * a;
+    c = OSF_R(OSF_COS_C0) +
+        t * (OSF_R(OSF_COS_C1) +
+             t * (OSF_R(OSF_COS_C2) +
+                  t * (OSF_R(OSF_COS_C3) + t * (OSF_R(OSF_COS_C4) + t * OSF_R(OSF_COS_C5)))));
+    return (c > OSF_R(0.0)) ? c : OSF_R(0.0);
 }
 
 #endif
