@@ -1,0 +1,166 @@
+/*
+ * fuzz_table.c - libFuzzer target (a): table image decode + validate on arbitrary bytes.
+ *
+ * Each input is loaded twice: as given (exercises length, magic, version, CRC checks) and
+ * with its declared length and CRC-32 repaired by this harness (so mutations reach the
+ * field, name, derived-constant and envelope checks behind the CRC). Properties:
+ *   - non-OK: the caller's table is all zero bytes (never half-filled), diag names a field
+ *     in range and a profile in [-1, count);
+ *   - OK: magic set, count in 1..OSF_MAX_PROFILES, names NUL-terminated printable, every
+ *     decoded field finite, v_i_min < v_i_max, rho_min < rho_max; and predict at the 8
+ *     corners and the centre of the table's envelope returns OK with every output finite,
+ *     F_max > 0, envelope max >= mean >= min (fuzz_check.h).
+ */
+#include "fuzz_check.h"
+
+static osf_table tab;
+static osf_result res;
+
+/* CRC-32 written here from the definition (reflected, poly 0xEDB88320), not the module's. */
+static uint32_t crc32_ref(const uint8_t *d, size_t n)
+{
+    uint32_t crc = 0xFFFFFFFFu;
+    size_t i;
+    int k;
+    for (i = 0; i < n; i++) {
+        crc ^= d[i];
+        for (k = 0; k < 8; k++) crc = (crc & 1u) ? (crc >> 1) ^ 0xEDB88320u : crc >> 1;
+    }
+    return ~crc;
+}
+
+static void put32(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)v;
+    p[1] = (uint8_t)(v >> 8);
+    p[2] = (uint8_t)(v >> 16);
+    p[3] = (uint8_t)(v >> 24);
+}
+
+static int all_zero(const void *p, size_t n)
+{
+    const uint8_t *b = p;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        if (b[i] != 0u) return 0;
+    }
+    return 1;
+}
+
+static int name_ok(const char *s)
+{
+    size_t i;
+    for (i = 0; i < OSF_NAME_LEN && s[i] != '\0'; i++) {
+        if ((unsigned char)s[i] < 0x20u || (unsigned char)s[i] > 0x7Eu) return 0;
+    }
+    return i < OSF_NAME_LEN;
+}
+
+static void check_param(osf_param v, const char *what, int k)
+{
+    FZ_REQUIRE(isfinite(osfh_d_param(v)), "%s (profile %d) not finite", what, k);
+}
+
+static void check_loaded(void)
+{
+    uint32_t k;
+    unsigned corner;
+    FZ_REQUIRE(tab.magic_ok == OSF_TABLE_VALID, "OK but magic_ok 0x%x", (unsigned)tab.magic_ok);
+    FZ_REQUIRE(tab.count >= 1u && tab.count <= (uint32_t)OSF_MAX_PROFILES, "count %u",
+               (unsigned)tab.count);
+    FZ_REQUIRE(tab.units <= 1u && name_ok(tab.stage), "units %u / stage name",
+               (unsigned)tab.units);
+    check_param(tab.g, "g", -1);
+    check_param(tab.mass, "mass", -1);
+    check_param(tab.inv_mass, "inv_mass", -1);
+    FZ_REQUIRE(tab.v_i_min < tab.v_i_max && tab.rho_min < tab.rho_max,
+               "empty envelope accepted");
+    /* pi/2 as the kind represents it (binary32 rounds up; Q30 within 1 LSB) */
+    FZ_REQUIRE(osfh_d_angle(tab.gamma_max) >= 0.0 &&
+                   osfh_d_angle(tab.gamma_max) <=
+                       osfh_d_angle(osfh_angle(OSF_LIM_GAMMA_MAX)) + 1e-9,
+               "gamma_max %.17g", osfh_d_angle(tab.gamma_max));
+    for (k = 0; k < tab.count; k++) {
+        const osf_profile *p = &tab.profile[k];
+        FZ_REQUIRE(name_ok(p->test) && name_ok(p->member), "profile %u names", (unsigned)k);
+        check_param(p->h, "h", (int)k);
+        check_param(p->d_ref, "d_ref", (int)k);
+        check_param(p->s, "s", (int)k);
+        check_param(p->n_fill, "n_fill", (int)k);
+        check_param(p->i_chute, "i_chute", (int)k);
+        check_param(p->c_z, "c_z", (int)k);
+        check_param(p->s_fb, "s_fb", (int)k);
+        check_param(p->i_fb, "i_fb", (int)k);
+        check_param(p->c_k_test, "c_k_test", (int)k);
+        check_param(p->k_ck, "k_ck", (int)k);
+        check_param(p->k_f, "k_f", (int)k);
+    }
+    FZ_REQUIRE(all_zero(&tab.profile[tab.count],
+                        sizeof(osf_profile) * ((size_t)OSF_MAX_PROFILES - tab.count)),
+               "unused profile slots not zero");
+    /* The validator promises: every input of the envelope is computable. */
+    for (corner = 0; corner < 9u; corner++) {
+        osf_input in;
+        osf_status st;
+        if (corner < 8u) {
+            in.v_i_mps = (corner & 1u) ? tab.v_i_max : tab.v_i_min;
+            in.rho_kgpm3 = (corner & 2u) ? tab.rho_max : tab.rho_min;
+            in.gamma_from_vertical_rad = (corner & 4u) ? tab.gamma_max : osfh_angle(0.0);
+        } else {
+            in.v_i_mps = osfh_speed(0.5 * (osfh_d_speed(tab.v_i_min) + osfh_d_speed(tab.v_i_max)));
+            in.rho_kgpm3 = osfh_density(0.5 * (osfh_d_density(tab.rho_min) +
+                                               osfh_d_density(tab.rho_max)));
+            in.gamma_from_vertical_rad = osfh_angle(0.5 * osfh_d_angle(tab.gamma_max));
+        }
+        st = fz_predict_checked(&tab, &in, &res);
+        FZ_REQUIRE(st == OSF_OK, "corner %u of an accepted table: %s", corner,
+                   osf_status_name(st));
+    }
+}
+
+static void one_load(const uint8_t *img, size_t len)
+{
+    osf_diag d;
+    osf_status st;
+    memset(&tab, 0x5A, sizeof(tab)); /* stale content must not survive a failed load */
+    st = osf_table_load(img, len, &tab, &d);
+    if (st == OSF_OK) {
+        FZ_REQUIRE(d.field == OSF_FIELD_NONE, "OK with diag field %d", (int)d.field);
+        check_loaded();
+    } else {
+        FZ_REQUIRE(st > OSF_OK && st < OSF_STATUS_COUNT, "status %d", (int)st);
+        FZ_REQUIRE(all_zero(&tab, sizeof(tab)), "%s: table not zeroed", osf_status_name(st));
+        FZ_REQUIRE((int)d.field >= 0 && d.field < OSF_FIELD_COUNT, "diag field %d", (int)d.field);
+        FZ_REQUIRE(d.profile >= -1 && d.profile < (int32_t)OSF_MAX_PROFILES, "diag profile %d",
+                   (int)d.profile);
+        FZ_REQUIRE((size_t)d.offset <= len, "diag offset %u beyond %zu bytes",
+                   (unsigned)d.offset, len);
+        FZ_REQUIRE(osf_status_name(st)[0] == 'O', "status name");
+    }
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    if (size > (size_t)OSF_IMAGE_MAX_BYTES + 64u) return 0;
+    /* as given; a heap copy of exactly size bytes lets ASan catch any over-read */
+    {
+        uint8_t *copy = malloc(size ? size : 1u);
+        if (copy == NULL) return 0;
+        memcpy(copy, data, size);
+        one_load(copy, size);
+        free(copy);
+    }
+    /* declared length and CRC repaired */
+    if (size >= (size_t)OSF_IMAGE_BYTES(0u)) {
+        uint8_t *copy = malloc(size);
+        if (copy == NULL) return 0;
+        memcpy(copy, data, size);
+        put32(copy + 12, (uint32_t)size);
+        put32(copy + size - 4u, crc32_ref(copy, size - 4u));
+        one_load(copy, size);
+        free(copy);
+    }
+    return 0;
+}

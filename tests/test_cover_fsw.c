@@ -1,0 +1,382 @@
+/*
+ * test_cover_fsw.c - the flight-module cases the main suite does not reach, found by the
+ * coverage gate (issue 5: 100 % line and branch coverage of fsw/, gcc counting every
+ * short-circuit condition). Each case checks the specific status and that nothing was
+ * half-written; expected values come from the contract (include/osf.h), from an image
+ * built here byte by byte with a CRC-32 written here, or from the host encoder
+ * (host_sim/osf_host.c, double, independent of the flight build's kind).
+ */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#include "osf.h"
+#include "osf_host.h"
+#include "osf_internal.h"
+#include "osf_kind.h"
+#include "osf_test.h"
+
+extern const uint8_t osf_mains_image[];
+extern const size_t osf_mains_image_len;
+
+static osf_table tab;
+static osf_result res;
+static uint8_t work[OSF_IMAGE_MAX_BYTES + OSF_IMAGE_PROFILE_BYTES];
+
+static uint32_t crc32_here(const uint8_t *d, size_t n)
+{
+    uint32_t crc = 0xFFFFFFFFu;
+    size_t i;
+    int k;
+    for (i = 0; i < n; i++) {
+        crc ^= d[i];
+        for (k = 0; k < 8; k++) crc = (crc & 1u) ? (crc >> 1) ^ 0xEDB88320u : crc >> 1;
+    }
+    return ~crc;
+}
+
+static void put32(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)v;
+    p[1] = (uint8_t)(v >> 8);
+    p[2] = (uint8_t)(v >> 16);
+    p[3] = (uint8_t)(v >> 24);
+}
+
+static void put_f64(uint8_t *p, double d)
+{
+    uint64_t u;
+    int i;
+    memcpy(&u, &d, sizeof(u));
+    for (i = 0; i < 8; i++) p[i] = (uint8_t)(u >> (8 * i));
+}
+
+/* Declared length = n, CRC over the first n - 4 bytes. */
+static void seal(uint8_t *img, size_t n)
+{
+    put32(img + 12, (uint32_t)n);
+    put32(img + n - 4, crc32_here(img, n - 4));
+}
+
+static int table_zeroed(void)
+{
+    const uint8_t *b = (const uint8_t *)&tab;
+    size_t i;
+    for (i = 0; i < sizeof(tab); i++) {
+        if (b[i] != 0u) return 0;
+    }
+    return 1;
+}
+
+static void expect_load(const uint8_t *img, size_t n, osf_status want, osf_field field,
+                        const char *what)
+{
+    osf_diag d;
+    osf_status st;
+    memset(&tab, 0x5A, sizeof(tab));
+    st = osf_table_load(img, n, &tab, &d);
+    OSF_CHECK(st == want, "%s: got %s want %s", what, osf_status_name(st), osf_status_name(want));
+    if (want != OSF_OK) {
+        OSF_CHECK(table_zeroed(), "%s: table zeroed", what);
+        OSF_CHECK(d.field == field, "%s: diag field %s want %s", what, osf_field_name(d.field),
+                  osf_field_name(field));
+    }
+}
+
+/* ------------------------------------------------ image-level checks */
+
+static void test_lengths(void)
+{
+    size_t n0 = OSF_IMAGE_BYTES(0u);
+    /* header-sized buffer whose declared length equals it: below header + CRC */
+    memcpy(work, osf_mains_image, OSF_IMAGE_HEADER_BYTES);
+    put32(work + 12, OSF_IMAGE_HEADER_BYTES);
+    expect_load(work, OSF_IMAGE_HEADER_BYTES, OSF_E_IMAGE_LENGTH, OSF_FIELD_NONE,
+                "declared length = header only");
+    /* one byte more than header + CRC: not a whole number of profile records */
+    memcpy(work, osf_mains_image, OSF_IMAGE_HEADER_BYTES);
+    put32(work + 8, 0u);
+    memset(work + OSF_IMAGE_HEADER_BYTES, 0, 8);
+    seal(work, n0 + 1u);
+    expect_load(work, n0 + 1u, OSF_E_IMAGE_LENGTH, OSF_FIELD_NONE, "partial profile record");
+    /* a consistent, CRC-correct image of OSF_MAX_PROFILES + 1 profiles: count refused */
+    {
+        uint32_t c = (uint32_t)OSF_MAX_PROFILES + 1u;
+        size_t n = OSF_IMAGE_BYTES((size_t)c);
+        uint32_t k;
+        memcpy(work, osf_mains_image, OSF_IMAGE_HEADER_BYTES);
+        for (k = 0; k < c; k++) {
+            memcpy(work + OSF_IMAGE_HEADER_BYTES + k * OSF_IMAGE_PROFILE_BYTES,
+                   osf_mains_image + OSF_IMAGE_HEADER_BYTES, OSF_IMAGE_PROFILE_BYTES);
+        }
+        put32(work + 8, c);
+        seal(work, n);
+        expect_load(work, n, OSF_E_IMAGE_COUNT, OSF_FIELD_NONE, "count OSF_MAX_PROFILES + 1");
+        /* the same records with count = OSF_MAX_PROFILES load */
+        n = OSF_IMAGE_BYTES((size_t)OSF_MAX_PROFILES);
+        put32(work + 8, (uint32_t)OSF_MAX_PROFILES);
+        seal(work, n);
+        expect_load(work, n, OSF_OK, OSF_FIELD_NONE, "count OSF_MAX_PROFILES");
+        OSF_CHECK(tab.count == (uint32_t)OSF_MAX_PROFILES, "all %d profiles decoded",
+                  OSF_MAX_PROFILES);
+    }
+}
+
+static void test_member_name(void)
+{
+    size_t len = osf_mains_image_len;
+    size_t member = OSF_IMAGE_HEADER_BYTES + OSF_IMAGE_PROFILE_BYTES + OSF_NAME_LEN;
+    osf_diag d;
+    memcpy(work, osf_mains_image, len);
+    work[member] = 0x7Fu; /* DEL: not printable */
+    seal(work, len);
+    expect_load(work, len, OSF_E_IMAGE_NAME, OSF_FIELD_NONE, "profile 1 member name DEL");
+    (void)osf_table_load(work, len, &tab, &d);
+    OSF_CHECK(d.profile == 1 && d.offset == (uint32_t)member, "diag profile %d offset %u",
+              (int)d.profile, (unsigned)d.offset);
+}
+
+static void test_rho_order(void)
+{
+    size_t len = osf_mains_image_len;
+    memcpy(work, osf_mains_image, len);
+    /* rho_min = rho_max: inside the limits, but an empty envelope */
+    memcpy(work + 32 + 8u * 10u, work + 32 + 8u * 11u, 8);
+    seal(work, len);
+    expect_load(work, len, OSF_E_FIELD_RANGE, OSF_FIELD_RHO_MAX, "rho_min == rho_max");
+}
+
+/* ------------------------------------------------ crafted tables (host encoder) */
+
+/*
+ * One profile, SI, chosen so that Z = 5 rho - 490.3325 cos(gamma) / V_i^2 (H n_fill = 5,
+ * C_z = 0.1, S = 100 m^2, D_ref = 10 m, m = 100 kg, g = 9.80665; R_m = 10 rho, so
+ * Z = 0.5 R_m - 490.3325 cos(gamma) / V_i^2): at the envelope
+ * V_i in [14, 40] m/s, rho in [0.2, 0.22], gamma in [0, 0]: Z in [-1.502, 0.794].
+ */
+static void crafted(osfh_table *t)
+{
+    osfh_profile *p = &t->p[0];
+    osfh_table_defaults(t);
+    strcpy(t->stage, "crafted");
+    t->mass = 100.0;
+    t->v_i_min = 14.0;
+    t->v_i_max = 40.0;
+    t->rho_min = 0.2;
+    t->rho_max = 0.22;
+    t->gamma_max = 0.0;
+    t->count = 1;
+    strcpy(p->test, "T-1");
+    strcpy(p->member, "M1");
+    p->h = 0.5;
+    p->n_fill = 10.0;
+    p->d_ref = 10.0;
+    p->s = 100.0;
+    p->i_chute = 0.5;
+    p->c_z = 0.1;
+    p->s_fb = 0.0;
+    p->i_fb = 0.0;
+    p->r_m_test = 2.0;
+    p->v_i_test = 20.0;
+    p->c_k_test = 1.0;
+    p->cos_gamma_test = 1.0;
+}
+
+static size_t encode(const osfh_table *t)
+{
+    size_t n = osfh_image_encode(t, work, sizeof(work));
+    OSF_CHECK(n == OSF_IMAGE_BYTES((size_t)t->count), "encoder wrote %zu bytes", n);
+    return n;
+}
+
+static void test_z_range_low(void)
+{
+    osfh_table t;
+    osf_input in;
+    osf_profile_result pr;
+    size_t n;
+    crafted(&t);
+    n = encode(&t);
+    expect_load(work, n, OSF_OK, OSF_FIELD_NONE, "crafted table");
+    in.v_i_mps = osfh_speed(14.0);
+    in.rho_kgpm3 = osfh_density(0.2);
+    in.gamma_from_vertical_rad = osfh_angle(0.0);
+    /* R_m = 1e-3 (legal) gives Z = 5e-4 - 490.3325 / 196 = -2.5012 < OSF_Z_HARD_MIN */
+    memset(&pr, 0x5A, sizeof(pr));
+    OSF_CHECK(osf_profile_at(&tab, 0, &in, osfh_ratio(1e-3), &pr) == OSF_E_Z_RANGE,
+              "profile_at Z below the hard range refused");
+    OSF_CHECK(pr.flags == OSF_FLAG_INVALID && osfh_d_force(pr.f_max) == 0.0 &&
+                  osfh_d_ratio(pr.z) == 0.0,
+              "refused profile_at zeroed");
+    /* Z = H n_fill C_z R_m - ... = 0.5 R_m - 2.5017: R_m 0.9 gives -2.0517, refused;
+     * R_m 2 gives -1.5017, computed */
+    OSF_CHECK(osf_profile_at(&tab, 0, &in, osfh_ratio(0.9), &pr) == OSF_E_Z_RANGE, "R_m 0.9");
+    OSF_CHECK(osf_profile_at(&tab, 0, &in, osfh_ratio(2.0), &pr) == OSF_OK, "R_m 2 ok");
+    OSF_CHECK_NEAR(osfh_d_ratio(pr.z), 1.0 - 490.3325 / 196.0, 1e-4, "Z at R_m 2");
+    /* predict over the whole crafted envelope corners: OK, Z as the formula */
+    OSF_CHECK(osf_predict(&tab, &in, &res) == OSF_OK, "crafted predict");
+    OSF_CHECK_NEAR(osfh_d_ratio(res.profile[0].z), 1.0 - 490.3325 / 196.0, 1e-4, "crafted Z");
+}
+
+static void test_envelope_z(void)
+{
+    osfh_table t;
+    size_t n;
+    /* rho_min 0.05: Z_lo = 0.25 - 2.5017 = -2.25 < -2 */
+    crafted(&t);
+    t.rho_min = 0.05;
+    n = encode(&t);
+    expect_load(work, n, OSF_E_ENVELOPE_Z, OSF_FIELD_NONE, "envelope Z below -2");
+    /* rho_max 0.3: Z_hi = 1.5 - 490.3325 / 1600 = 1.19: accepted; 0.31: 1.24 > 1.2 refused */
+    crafted(&t);
+    t.rho_max = 0.3;
+    n = encode(&t);
+    expect_load(work, n, OSF_OK, OSF_FIELD_NONE, "envelope Z_hi 1.19");
+    crafted(&t);
+    t.rho_max = 0.31;
+    n = encode(&t);
+    expect_load(work, n, OSF_E_ENVELOPE_Z, OSF_FIELD_NONE, "envelope Z_hi 1.24");
+}
+
+static void test_negative_prefactor(void)
+{
+    osfh_table t;
+    size_t n;
+    crafted(&t);
+    /* 2 sqrt(S)/D_ref = 2 < S_fb I_fb / S = 250 * 1.0 / 100 = 2.5: Eq. 8 prefactor < 0 */
+    t.p[0].s_fb = 250.0;
+    t.p[0].i_fb = 1.0;
+    n = encode(&t);
+    /* the encoder writes the (negative) prefactor; the range check refuses it */
+    expect_load(work, n, OSF_E_FIELD_RANGE, OSF_FIELD_CK_PREFACTOR, "negative prefactor");
+    /* a positive prefactor field that disagrees with the (negative) value of its sources */
+    put_f64(work + OSF_IMAGE_HEADER_BYTES + 2u * OSF_NAME_LEN + 8u * 14u, 0.1);
+    seal(work, n);
+    expect_load(work, n, OSF_E_FIELD_DERIVED, OSF_FIELD_CK_PREFACTOR,
+                "prefactor field positive, sources negative");
+}
+
+/* ------------------------------------------------ inputs */
+
+static void test_r_m_inf(void)
+{
+    osf_input in;
+    osf_profile_result pr;
+    OSF_CHECK(osf_table_load(osf_mains_image, osf_mains_image_len, &tab, NULL) == OSF_OK,
+              "mains loads");
+    in.v_i_mps = tab.v_i_min;
+    in.rho_kgpm3 = tab.rho_min;
+    in.gamma_from_vertical_rad = osfh_angle(0.0);
+#if defined(OSF_NUMERIC_DOUBLE) || defined(OSF_NUMERIC_FLOAT)
+    {
+        volatile osf_real zero = 0;
+        osf_real inf = (osf_real)1 / zero;
+        OSF_CHECK(osf_profile_at(&tab, 0, &in, inf, &pr) == OSF_E_R_M_NOT_FINITE, "R_m +Inf");
+        OSF_CHECK(osf_profile_at(&tab, 0, &in, -inf, &pr) == OSF_E_R_M_NOT_FINITE, "R_m -Inf");
+        OSF_CHECK(pr.flags == OSF_FLAG_INVALID && pr.f_max == 0, "R_m -Inf zeroed");
+    }
+#else
+    OSF_CHECK(osf_profile_at(&tab, 0, &in, INT32_MIN, &pr) == OSF_E_R_M_RANGE, "R_m INT32_MIN");
+#endif
+}
+
+/* cos never negative: in the last 2.2e-10 rad below pi/2 the fit would dip under 0. */
+static void test_cos_near_half_pi(void)
+{
+    const double half_pi = 1.5707963267948966;
+    unsigned bad = 0, zero = 0;
+    int k;
+    for (k = 0; k <= 2000; k++) {
+        /* 1e-6 rad below pi/2 down to its last 2e-12 rad, on a geometric grid */
+        double x = half_pi - 1e-6 * pow(10.0, -6.0 * k / 2000.0);
+        double c = osfh_d_ratio(osf_cos(osfh_angle(x)));
+        if (!(c >= 0.0 && c <= 1.0)) bad++;
+        if (c == 0.0) zero++;
+#if defined(OSF_NUMERIC_DOUBLE)
+        if (fabs(c - cos(x)) > 2.5e-10) bad++; /* the fit's error bound, clamp included */
+#endif
+    }
+    OSF_CHECK(bad == 0, "%u angles in [pi/2 - 1e-6, pi/2) outside [0, 1] or off cos", bad);
+#if defined(OSF_NUMERIC_DOUBLE)
+    OSF_CHECK(zero > 0, "the clamp is exercised (%u angles give exactly 0)", zero);
+    OSF_CHECK(osf_cos(nextafter(half_pi, 0.0)) == 0.0, "cos(pi/2 - 1 ulp) clamps to 0");
+#endif
+    OSF_CHECK(osfh_d_ratio(osf_cos(osfh_angle(half_pi))) == 0.0, "cos(pi/2) exactly 0");
+    OSF_CHECK(osfh_d_ratio(osf_cos(osfh_angle(1.5707963))) > 0.0, "cos(1.5707963) > 0");
+    OSF_CHECK(osfh_d_ratio(osf_cos(osfh_angle(1.6))) == 0.0, "cos(1.6): clamped to pi/2, 0");
+}
+
+#if defined(OSF_NUMERIC_FLOAT)
+static uint64_t bits_of(double d)
+{
+    uint64_t u;
+    memcpy(&u, &d, sizeof(u));
+    return u;
+}
+
+/* The integer binary64 -> binary32 decoder against C's conversion (round to nearest even). */
+static unsigned decode_mismatch(uint64_t b)
+{
+    double d;
+    float want, got;
+    uint32_t wb, gb;
+    memcpy(&d, &b, sizeof(d));
+    if (osf__f64_is_nonfinite(b)) return 0;
+    want = (float)d;
+    got = osf__f64_decode(b);
+    memcpy(&wb, &want, 4);
+    memcpy(&gb, &got, 4);
+    if (wb != gb) {
+        printf("decode 0x%016llx (%.17g): got 0x%08x want 0x%08x\n", (unsigned long long)b, d,
+               (unsigned)gb, (unsigned)wb);
+        return 1;
+    }
+    return 0;
+}
+
+static void test_f32_decode(void)
+{
+    const double cases[] = {
+        0.0, -0.0, 4.9e-324, -4.9e-324, 1e39, -1e39, (double)FLT_MAX,
+        3.4028235677973366e38,       /* FLT_MAX + half an ulp: ties to even -> Inf */
+        3.4028235e38, (double)FLT_MIN, (double)FLT_MIN * (1.0 - 0x1p-25), /* carry to normal */
+        1e-40, -1e-40, 1.4e-45, 0x1p-149, 0x1p-150, 0x1.8p-150, 0x1p-151, 0x1p-156, 0x1p-157,
+        1e-50, 1.0 + 0x1p-24, 1.0 + 0x1.8p-23, 1.0 + 0x1p-24 + 0x1p-40, 1.0 - 0x1p-53,
+        0x1.ffffffp127, 0x1.fffffep127, 0x1.fffffe8p127, 9.80665, 0.1, 1.5707963267948966};
+    unsigned bad = 0, i;
+    uint64_t x = 0x9E3779B97F4A7C15ULL;
+    for (i = 0; i < sizeof(cases) / sizeof(cases[0]); i++) bad += decode_mismatch(bits_of(cases[i]));
+    OSF_CHECK(bad == 0, "%u edge cases decode differently from (float)", bad);
+    /* 200000 pseudo-random bit patterns, exponents concentrated around binary32's range */
+    bad = 0;
+    for (i = 0; i < 200000u; i++) {
+        uint64_t b;
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        b = x;
+        if (i & 1u) { /* exponent in [1023 - 160, 1023 + 130) */
+            uint64_t e = 863u + (x >> 40) % 290u;
+            b = (b & 0x800FFFFFFFFFFFFFULL) | (e << 52);
+        }
+        bad += decode_mismatch(b);
+    }
+    OSF_CHECK(bad == 0, "%u of 200000 random patterns decode differently from (float)", bad);
+}
+#endif
+
+int main(void)
+{
+    test_lengths();
+    test_member_name();
+    test_rho_order();
+    test_z_range_low();
+    test_envelope_z();
+    test_negative_prefactor();
+    test_r_m_inf();
+    test_cos_near_half_pi();
+#if defined(OSF_NUMERIC_FLOAT)
+    test_f32_decode();
+#endif
+    return osf_test_end("test_cover_fsw");
+}
