@@ -14,7 +14,7 @@
 # in its own files (README "Assurance": residual limits); `make static cover prove
 # ASSURE_KINDS=fixed PROVE_KINDS=fixed` reports them. Override any list on the command line.
 ASSURE_KINDS  ?= double float fixed
-GATE_KINDS    ?= double float
+GATE_KINDS    ?= double float fixed
 PROVE_KINDS   ?= double
 FUZZ_SECONDS  ?= 60
 FUZZ_TEST_SECONDS ?= 6
