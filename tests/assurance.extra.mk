@@ -9,13 +9,13 @@
 #   make cover                     gcovr over the host suites, 100 % line and branch of fsw/
 # Outputs under build/host-<kind>/assure/ and build/assure/ (logs, figures.txt).
 
-# Kinds: every kind is fuzzed; the static, coverage and EVA gates of make test hold for
-# GATE_KINDS / PROVE_KINDS. The fixed kind (landed during issue 5) still has open findings
-# in its own files (README "Assurance": residual limits); `make static cover prove
-# ASSURE_KINDS=fixed PROVE_KINDS=fixed` reports them. Override any list on the command line.
+# Kinds: every kind is fuzzed; the static and coverage gates of make test hold for
+# GATE_KINDS, EVA for PROVE_KINDS. EVA on the fixed kind still reports 6 alarms (analyser
+# imprecision, README "Assurance": residual limits): `make prove PROVE_KINDS=fixed`.
+# Override any list on the command line.
 ASSURE_KINDS  ?= double float fixed
 GATE_KINDS    ?= double float fixed
-PROVE_KINDS   ?= double
+PROVE_KINDS   ?= double float
 FUZZ_SECONDS  ?= 60
 FUZZ_TEST_SECONDS ?= 6
 FUZZ_TARGETS  := table predict csv
