@@ -27,8 +27,8 @@ ASSURE_TOP = build/assure
 CLANG     ?= clang
 FUZZ_CFLAGS = -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
               -fno-omit-frame-pointer -D_POSIX_C_SOURCE=200809L -Iinclude -Ifsw -Ihost_sim \
-              -Itests/fuzz $(call KIND_DEF,$(NUMERIC))
-FUZZ_HDR   = tests/fuzz/fuzz_check.h host_sim/osf_kind.h $(FSW_HDR)
+              -Itests/fuzz -Itests $(call KIND_DEF,$(NUMERIC))
+FUZZ_HDR   = tests/fuzz/fuzz_check.h tests/osf_test_image.h host_sim/osf_kind.h $(FSW_HDR)
 
 .PHONY: assurance-test assure-kind fuzz fuzz-kind prove static static-kind cover cover-kind \
         fuzz-bins
@@ -108,7 +108,7 @@ $(COV)/bin/test_fsw: tests/test_fsw.c tests/osf_test.h $(GEN)/mains_table.c $(GE
 	$(HOST_CC) $(TEST_CFLAGS) $(call KIND_DEF,$(NUMERIC)) --coverage tests/test_fsw.c \
 	    $(GEN)/mains_table.c $(GEN)/drogues_table.c $(COV_FSW) -o $@ -lm
 
-$(COV)/bin/test_cover_%: tests/test_cover_%.c tests/osf_test.h $(GEN)/mains_table.c $(GEN)/drogues_table.c $(COV_FSW) $(COV_HOSTLIB)
+$(COV)/bin/test_cover_%: tests/test_cover_%.c tests/osf_test.h tests/osf_test_image.h $(GEN)/mains_table.c $(GEN)/drogues_table.c $(COV_FSW) $(COV_HOSTLIB)
 	@mkdir -p $(@D)
 	$(HOST_CC) $(TEST_CFLAGS) $(call KIND_DEF,$(NUMERIC)) -Ifsw --coverage $< \
 	    $(GEN)/mains_table.c $(GEN)/drogues_table.c $(COV_FSW) $(COV_HOSTLIB) -o $@ -lm

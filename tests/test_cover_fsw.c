@@ -15,6 +15,7 @@
 #include "osf_internal.h"
 #include "osf_kind.h"
 #include "osf_test.h"
+#include "osf_test_image.h"
 
 extern const uint8_t osf_mains_image[];
 extern const size_t osf_mains_image_len;
@@ -22,26 +23,6 @@ extern const size_t osf_mains_image_len;
 static osf_table tab;
 static osf_result res;
 static uint8_t work[OSF_IMAGE_MAX_BYTES + OSF_IMAGE_PROFILE_BYTES];
-
-static uint32_t crc32_here(const uint8_t *d, size_t n)
-{
-    uint32_t crc = 0xFFFFFFFFu;
-    size_t i;
-    int k;
-    for (i = 0; i < n; i++) {
-        crc ^= d[i];
-        for (k = 0; k < 8; k++) crc = (crc & 1u) ? (crc >> 1) ^ 0xEDB88320u : crc >> 1;
-    }
-    return ~crc;
-}
-
-static void put32(uint8_t *p, uint32_t v)
-{
-    p[0] = (uint8_t)v;
-    p[1] = (uint8_t)(v >> 8);
-    p[2] = (uint8_t)(v >> 16);
-    p[3] = (uint8_t)(v >> 24);
-}
 
 static void put_f64(uint8_t *p, double d)
 {
@@ -54,8 +35,8 @@ static void put_f64(uint8_t *p, double d)
 /* Declared length = n, CRC over the first n - 4 bytes. */
 static void seal(uint8_t *img, size_t n)
 {
-    put32(img + 12, (uint32_t)n);
-    put32(img + n - 4, crc32_here(img, n - 4));
+    osft_put32(img + 12, (uint32_t)n);
+    osft_put32(img + n - 4, osft_crc32(img, n - 4));
 }
 
 static int table_zeroed(void)
@@ -90,12 +71,12 @@ static void test_lengths(void)
     size_t n0 = OSF_IMAGE_BYTES(0u);
     /* header-sized buffer whose declared length equals it: below header + CRC */
     memcpy(work, osf_mains_image, OSF_IMAGE_HEADER_BYTES);
-    put32(work + 12, OSF_IMAGE_HEADER_BYTES);
+    osft_put32(work + 12, OSF_IMAGE_HEADER_BYTES);
     expect_load(work, OSF_IMAGE_HEADER_BYTES, OSF_E_IMAGE_LENGTH, OSF_FIELD_NONE,
                 "declared length = header only");
     /* one byte more than header + CRC: not a whole number of profile records */
     memcpy(work, osf_mains_image, OSF_IMAGE_HEADER_BYTES);
-    put32(work + 8, 0u);
+    osft_put32(work + 8, 0u);
     memset(work + OSF_IMAGE_HEADER_BYTES, 0, 8);
     seal(work, n0 + 1u);
     expect_load(work, n0 + 1u, OSF_E_IMAGE_LENGTH, OSF_FIELD_NONE, "partial profile record");
@@ -109,12 +90,12 @@ static void test_lengths(void)
             memcpy(work + OSF_IMAGE_HEADER_BYTES + k * OSF_IMAGE_PROFILE_BYTES,
                    osf_mains_image + OSF_IMAGE_HEADER_BYTES, OSF_IMAGE_PROFILE_BYTES);
         }
-        put32(work + 8, c);
+        osft_put32(work + 8, c);
         seal(work, n);
         expect_load(work, n, OSF_E_IMAGE_COUNT, OSF_FIELD_NONE, "count OSF_MAX_PROFILES + 1");
         /* the same records with count = OSF_MAX_PROFILES load */
         n = OSF_IMAGE_BYTES((size_t)OSF_MAX_PROFILES);
-        put32(work + 8, (uint32_t)OSF_MAX_PROFILES);
+        osft_put32(work + 8, (uint32_t)OSF_MAX_PROFILES);
         seal(work, n);
         expect_load(work, n, OSF_OK, OSF_FIELD_NONE, "count OSF_MAX_PROFILES");
         OSF_CHECK(tab.count == (uint32_t)OSF_MAX_PROFILES, "all %d profiles decoded",

@@ -12,30 +12,10 @@
  *     F_max > 0, envelope max >= mean >= min (fuzz_check.h).
  */
 #include "fuzz_check.h"
+#include "osf_test_image.h"
 
 static osf_table tab;
 static osf_result res;
-
-/* CRC-32 written here from the definition (reflected, poly 0xEDB88320), not the module's. */
-static uint32_t crc32_ref(const uint8_t *d, size_t n)
-{
-    uint32_t crc = 0xFFFFFFFFu;
-    size_t i;
-    int k;
-    for (i = 0; i < n; i++) {
-        crc ^= d[i];
-        for (k = 0; k < 8; k++) crc = (crc & 1u) ? (crc >> 1) ^ 0xEDB88320u : crc >> 1;
-    }
-    return ~crc;
-}
-
-static void put32(uint8_t *p, uint32_t v)
-{
-    p[0] = (uint8_t)v;
-    p[1] = (uint8_t)(v >> 8);
-    p[2] = (uint8_t)(v >> 16);
-    p[3] = (uint8_t)(v >> 24);
-}
 
 static int all_zero(const void *p, size_t n)
 {
@@ -157,8 +137,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         uint8_t *copy = malloc(size);
         if (copy == NULL) return 0;
         memcpy(copy, data, size);
-        put32(copy + 12, (uint32_t)size);
-        put32(copy + size - 4u, crc32_ref(copy, size - 4u));
+        osft_put32(copy + 12, (uint32_t)size);
+        osft_put32(copy + size - 4u, osft_crc32(copy, size - 4u));
         one_load(copy, size);
         free(copy);
     }
