@@ -35,6 +35,27 @@ osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
 /** After every profile: rm_lo / rm_hi = header factors x lowest / highest tested R_m. */
 void osf__load_rm_range(const uint8_t *f64, osf_table *t);
 
+/* osf_result.c: outputs zeroed and flagged OSF_FLAG_INVALID (every error path). */
+void osf__zero_profile(osf_profile_result *r);
+void osf__zero_result(osf_result *r);
+
+/*
+ * Shared gate of predict and profile_at: OSF_E_NULL (t or in NULL), OSF_E_TABLE_INVALID
+ * (not loaded, or count overwritten after load), else OSF_OK. Inline so that the caller's
+ * analysis (and compiler) sees 1 <= count <= OSF_MAX_PROFILES afterwards.
+ */
+static inline osf_status osf__check_table(const osf_table *t, const osf_input *in)
+{
+    if (t == NULL || in == NULL) {
+        return OSF_E_NULL;
+    }
+    if (t->magic_ok != OSF_TABLE_VALID || t->count == 0u ||
+        t->count > (uint32_t)OSF_MAX_PROFILES) {
+        return OSF_E_TABLE_INVALID;
+    }
+    return OSF_OK;
+}
+
 #if defined(OSF_NUMERIC_DOUBLE) || defined(OSF_NUMERIC_FLOAT)
 #include <float.h>
 #if defined(OSF_NUMERIC_DOUBLE)

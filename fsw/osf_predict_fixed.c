@@ -175,40 +175,10 @@ static inline void eval(const osf_table *t, const osf_profile *p, const call_ter
     out->flags = flags_of(t, r_m, z);
 }
 
-static void zero_profile(osf_profile_result *r)
-{
-    r->r_m = 0;
-    r->z = 0;
-    r->j = 0;
-    r->c_k = 0;
-    r->f_max = 0;
-    r->flags = OSF_FLAG_INVALID;
-}
-
-static void zero_result(osf_result *r)
-{
-    uint32_t i;
-    r->count = 0u;
-    for (i = 0u; i < (uint32_t)OSF_MAX_PROFILES; i++) {
-        zero_profile(&r->profile[i]);
-    }
-    r->envelope.max = 0;
-    r->envelope.max_index = 0u;
-    r->envelope.min = 0;
-    r->envelope.mean = 0;
-    r->envelope.flags = OSF_FLAG_INVALID;
-}
-
 static osf_status check_call(const osf_table *t, const osf_input *in)
 {
-    if (t == NULL || in == NULL) {
-        return OSF_E_NULL;
-    }
-    /* a table written past osf_table_load (or never loaded) is refused, not trusted */
-    if (t->magic_ok != OSF_TABLE_VALID || t->count == 0u || t->count > (uint32_t)OSF_MAX_PROFILES) {
-        return OSF_E_TABLE_INVALID;
-    }
-    return check_input(t, in);
+    osf_status st = osf__check_table(t, in);
+    return (st != OSF_OK) ? st : check_input(t, in);
 }
 
 /*
@@ -256,7 +226,7 @@ osf_status osf_predict(const osf_table *table, const osf_input *input, osf_resul
     if (result == NULL) {
         return OSF_E_NULL;
     }
-    zero_result(result);
+    osf__zero_result(result);
     st = check_call(table, input);
     if (st != OSF_OK) {
         return st;
@@ -309,7 +279,7 @@ osf_status osf_profile_at(const osf_table *table, uint32_t index, const osf_inpu
     if (out == NULL) {
         return OSF_E_NULL;
     }
-    zero_profile(out);
+    osf__zero_profile(out);
     st = check_call(table, input);
     if (st != OSF_OK) {
         return st;
