@@ -188,7 +188,8 @@ static fxv fxw_sub(fxv a, fxv b)
     uint64_t ms;
     uint64_t m;
     uint32_t neg;
-    int32_t d;
+    int32_t de;
+    uint32_t d;
 
     if (b.m == 0u) {
         return a;
@@ -203,9 +204,10 @@ static fxv fxw_sub(fxv a, fxv b)
         big_neg = b.neg ^ 1u;
         small_neg = a.neg;
     }
-    d = big.e - small.e;
+    de = big.e - small.e;
+    d = (uint32_t)de; /* de >= 0: big has the larger exponent */
     mb = big.m >> 1;
-    ms = (d >= 63) ? 0u : (small.m >> 1) >> (uint32_t)d;
+    ms = (d >= 63u) ? 0u : (small.m >> 1) >> d;
     if (big_neg == small_neg) {
         m = mb + ms;
     } else {

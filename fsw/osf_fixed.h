@@ -173,14 +173,16 @@
 /* ---- Narrowing helpers (per-call path), inline so constant shifts fold ---- */
 
 /* Scaling and overflow: round(x / 2^n), to nearest with ties toward +inf, for
- * |x| < 2^62 and n in [1, 62]. Computed on u = x + 2^(n-1) + 2^63, which is a
- * non-negative value below 2^64, as an unsigned number: no right shift of a negative
- * value, no signed overflow; u >> n carries the bias as 2^(63-n), subtracted exactly. */
+ * |x| < 2^62 and n in [1, 62]. x + 2^62 is non-negative and below 2^63 (no signed
+ * overflow), so it converts to uint64 unchanged; adding 2^(n-1) and shifting is then a
+ * shift of a non-negative value, and the offset comes back out exactly as 2^(62-n)
+ * (2^n divides 2^62). The same code as a bias after the conversion, but the unsigned
+ * value never wraps, which lets an interval analysis (Frama-C EVA) keep x's range. */
 static inline int64_t osf__fx_rnd(int64_t x, uint32_t n)
 {
-    uint64_t u = (uint64_t)x + (UINT64_C(1) << (n - 1u)) + (UINT64_C(1) << 63);
-    uint64_t q = u >> n;                          /* < 2^63 for n >= 1 */
-    uint64_t bias = UINT64_C(1) << (63u - n);
+    uint64_t u = (uint64_t)(x + (INT64_C(1) << 62)) + (UINT64_C(1) << (n - 1u));
+    uint64_t q = u >> n;                          /* < 2^62 for n >= 1 */
+    uint64_t bias = UINT64_C(1) << (62u - n);
     return (int64_t)q - (int64_t)bias;
 }
 

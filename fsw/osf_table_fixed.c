@@ -398,17 +398,19 @@ void osf__load_rm_range(const uint8_t *f64, osf_table *t)
         osf__fxw_mul(&a, &a, &b);
         (void)osf__fxw_to_q(&a, OSF_Q_PARAM, &v);
         t->rm_lo = v;
+        (void)osf__fxw_to_q(&a, OSF_Q_RATIO, &v); /* <= 10 */
+        t->fl_rm_lo = (osf_ratio)v;
         osf__fxw_q(&a, t->rm_hi, OSF_Q_PARAM);
         osf__fxw_q(&b, rm_max, OSF_Q_PARAM);
         osf__fxw_mul(&a, &a, &b);
         (void)osf__fxw_to_q(&a, OSF_Q_PARAM, &v);
         t->rm_hi = v;
+        (void)osf__fxw_to_q(&a, OSF_Q_RATIO, &v); /* <= 1000 x 2^26: int64 */
+        t->fl_rm_hi = (v > INT32_MAX) ? INT32_MAX : (osf_ratio)v;
     }
-    /* the same thresholds in Q26 for the per-call flags (round to nearest from Q40) */
+    /* the other thresholds in Q26 for the per-call flags (round to nearest from Q40);
+     * rm_lo and rm_hi above straight from their wide products (no Q40 step) */
     t->fl_rm_cutoff = (osf_ratio)osf__fx_rnd(t->rm_cutoff, OSF_Q_PARAM - OSF_Q_RATIO);
-    t->fl_rm_lo = (osf_ratio)osf__fx_rnd(t->rm_lo, OSF_Q_PARAM - OSF_Q_RATIO);
-    v = osf__fx_rnd(t->rm_hi, OSF_Q_PARAM - OSF_Q_RATIO); /* <= 1000 x 2^26: int64 */
-    t->fl_rm_hi = (v > INT32_MAX) ? INT32_MAX : (osf_ratio)v;
     t->fl_z_min = (osf_ratio)osf__fx_rnd(t->z_fit_min, OSF_Q_PARAM - OSF_Q_RATIO);
     t->fl_z_max = (osf_ratio)osf__fx_rnd(t->z_fit_max, OSF_Q_PARAM - OSF_Q_RATIO);
 }

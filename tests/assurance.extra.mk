@@ -10,12 +10,10 @@
 # Outputs under build/host-<kind>/assure/ and build/assure/ (logs, figures.txt).
 
 # Kinds: every kind is fuzzed; the static and coverage gates of make test hold for
-# GATE_KINDS, EVA for PROVE_KINDS. EVA on the fixed kind still reports 6 alarms (analyser
-# imprecision, README "Assurance": residual limits): `make prove PROVE_KINDS=fixed`.
-# Override any list on the command line.
+# GATE_KINDS, EVA for PROVE_KINDS (every kind). Override any list on the command line.
 ASSURE_KINDS  ?= double float fixed
 GATE_KINDS    ?= double float fixed
-PROVE_KINDS   ?= double float
+PROVE_KINDS   ?= double float fixed
 FUZZ_SECONDS  ?= 60
 FUZZ_TEST_SECONDS ?= 6
 FUZZ_TARGETS  := table predict csv
