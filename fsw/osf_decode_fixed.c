@@ -70,8 +70,8 @@ static fxv fxw_from_f64(uint64_t bits)
     int32_t exp = (int32_t)exp_bits;
     uint64_t frac = bits & F64_FRAC_MASK;
     if (exp == 0) {
-        /* zero (either sign: +0) or subnormal: frac 2^-1074 */
-        return normalise(frac, -1074, frac == 0u ? 0u : neg);
+        /* subnormal: frac 2^-1074; zero of either sign: +0 (normalise) */
+        return normalise(frac, -1074, neg);
     }
     return normalise(frac | (UINT64_C(1) << 52), exp - 1075, neg);
 }
@@ -302,11 +302,6 @@ static bool fxw_to_q(fxv a, uint32_t q, int64_t *out)
 
 /* ---- exported, by pointer (small frames and call sites in the table loader) ---- */
 
-void osf__fxw_bits(osf_fxw *r, uint64_t bits)
-{
-    st(r, fxw_from_f64(bits));
-}
-
 void osf__fxw_field(osf_fxw *r, const uint8_t *f64, uint32_t i)
 {
     st(r, fxw_from_f64(osf__rd_u64(f64 + 8u * i)));
@@ -351,12 +346,45 @@ bool osf__fxw_to_q(const osf_fxw *a, uint32_t q, int64_t *out)
     return fxw_to_q(ld(a), q, out);
 }
 
+/*
+ * Scaling and overflow: a finite binary64 is m 2^e with m < 2^53 (the implicit bit added
+ * for a normal number), so x 2^q = m 2^(e + q). A left shift s = e + q >= 0 is exact and
+ * stays below 2^63 for s <= 10 (m < 2^53); a normal number (m >= 2^52) with s >= 11 is at
+ * least 2^63 (refused; a subnormal has e + q < 0 for every q <= 62). A right shift n =
+ * -(e + q) rounds to nearest, ties to even; n >= 54 leaves less than 1/2 (0). Straight from
+ * the bits (no wide value): the per-field decode of the loader is shallow and short.
+ */
 osf_fxd osf__fx_decode(uint64_t bits, uint32_t q, int64_t *out)
 {
+    uint32_t exp_bits = (uint32_t)(bits >> 52) & F64_EXP_MASK;
+    uint64_t m = bits & F64_FRAC_MASK;
+    int32_t s = (int32_t)q - 1074;
+    uint64_t keep;
     if (osf__f64_is_nonfinite(bits)) {
         return OSF_FXD_NOT_FINITE;
     }
-    return fxw_to_q(fxw_from_f64(bits), q, out) ? OSF_FXD_OK : OSF_FXD_TOO_LARGE;
+    if (exp_bits != 0u) {
+        m |= UINT64_C(1) << 52;
+        s += (int32_t)exp_bits - 1;
+    }
+    if (s >= 0) {
+        if (s >= 11) {
+            return OSF_FXD_TOO_LARGE;
+        }
+        keep = m << (uint32_t)s;
+    } else if (s <= -54) {
+        keep = 0u;
+    } else {
+        uint32_t n = (uint32_t)(-s);
+        uint64_t half = UINT64_C(1) << (n - 1u);
+        uint64_t rem = m & ((half << 1) - 1u);
+        keep = m >> n;
+        if (rem > half || (rem == half && (keep & 1u) != 0u)) {
+            keep++;
+        }
+    }
+    *out = ((bits >> 63) != 0u) ? -(int64_t)keep : (int64_t)keep;
+    return OSF_FXD_OK;
 }
 
 #else

@@ -244,7 +244,6 @@ typedef enum { OSF_FXD_OK = 0, OSF_FXD_NOT_FINITE, OSF_FXD_TOO_LARGE } osf_fxd;
 osf_fxd osf__fx_decode(uint64_t bits, uint32_t q, int64_t *out);
 
 /* The operations, by pointer; r may be one of the operands. */
-void osf__fxw_bits(osf_fxw *r, uint64_t bits);           /* a finite binary64, exact */
 void osf__fxw_field(osf_fxw *r, const uint8_t *f64, uint32_t i); /* the i-th LE binary64 at f64 */
 void osf__fxw_q(osf_fxw *r, int64_t v, uint32_t q);      /* v / 2^q, exact */
 void osf__fxw_scale2(osf_fxw *r, int32_t k);             /* r 2^k, exact */

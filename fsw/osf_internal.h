@@ -24,13 +24,21 @@ bool osf__f64_is_nonfinite(uint64_t bits);
 osf_param osf__f64_decode(uint64_t bits);
 
 /*
- * Kind-specific part of osf_table_load: decode, range-check and derive the header's 13 and
- * a profile's 16 binary64 fields starting at f64 (hdr_f64: the header's, for the wide
- * derivations of the fixed kind); *bad names the failing field
+ * Kind-specific part of osf_table_load, for the header's 13 and then each profile's 16
+ * binary64 fields starting at f64, in three steps the loader calls one after the other
+ * (not nested: each step gets the stack alone): decode and range-check the fields
+ * (osf__load_*_fields); check the 4 precomputed fields against their sources
+ * (osf__load_profile_derived: the failing field, OSF_FIELD_NONE if all agree); derive the
+ * kernel constants and check the envelope (osf__load_profile_kernel; hdr_f64: the
+ * header's fields, for the fixed kind's wide derivations). *bad names the failing field
  * (OSF_FIELD_NONE for OSF_E_ENVELOPE_Z). osf_table.c (double, float), osf_table_fixed.c.
  */
 osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *bad);
-osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
+/* The field i places after first (the osf_field members of a block are contiguous). */
+osf_field osf__field_at(osf_field first, uint32_t i);
+osf_status osf__load_profile_fields(const uint8_t *f64, osf_profile *p, osf_field *bad);
+osf_field osf__load_profile_derived(const uint8_t *f64, const osf_profile *p);
+osf_status osf__load_profile_kernel(const uint8_t *hdr_f64, const uint8_t *f64,
                                     const osf_table *t, osf_profile *p, osf_field *bad);
 /** After every profile: rm_lo / rm_hi = header factors x lowest / highest tested R_m. */
 void osf__load_rm_range(const uint8_t *f64, osf_table *t);
@@ -90,5 +98,14 @@ static inline osf_status osf__check_table(const osf_table *t, const osf_input *i
 #define OSF_COS_C5 (-2.605149521106691e-07)
 #define OSF_COS_MAX_ABS_ERR 2.2e-10
 #define OSF_HALF_PI 1.5707963267948966
+
+/* Keep a static helper of the table loader out of line: GCC would copy it into every
+ * caller, which costs flash, and deepens one frame with every copy's locals. Load path
+ * only (osf_predict inlines on purpose). The budgets are measured with GCC. */
+#if defined(__GNUC__)
+#define OSF_NOINLINE __attribute__((noinline))
+#else
+#define OSF_NOINLINE
+#endif
 
 #endif /* OSF_INTERNAL_H */

@@ -1,57 +1,56 @@
 /*
  * osf_names.c - stable names of statuses and fields (for logs, tools, tests).
+ *
+ * Each list is one string of NUL-terminated names in enum order (no pointer table: 4 bytes
+ * a name saved in flash); the name of entry i is found by counting terminators, a loop
+ * bounded by the string's size. tests/test_fsw.c checks every name against its enum.
  */
 #include "osf_internal.h"
 
-static const char *const status_names[OSF_STATUS_COUNT] = {
-    "OSF_OK",
-    "OSF_E_NULL",
-    "OSF_E_IMAGE_SHORT",
-    "OSF_E_IMAGE_MAGIC",
-    "OSF_E_IMAGE_VERSION",
-    "OSF_E_IMAGE_LENGTH",
-    "OSF_E_IMAGE_CRC",
-    "OSF_E_IMAGE_COUNT",
-    "OSF_E_IMAGE_UNITS",
-    "OSF_E_IMAGE_NAME",
-    "OSF_E_FIELD_NOT_FINITE",
-    "OSF_E_FIELD_RANGE",
-    "OSF_E_FIELD_DERIVED",
-    "OSF_E_ENVELOPE_Z",
-    "OSF_E_TABLE_INVALID",
-    "OSF_E_V_I_NOT_FINITE",
-    "OSF_E_V_I_RANGE",
-    "OSF_E_RHO_NOT_FINITE",
-    "OSF_E_RHO_RANGE",
-    "OSF_E_GAMMA_NOT_FINITE",
-    "OSF_E_GAMMA_RANGE",
-    "OSF_E_R_M_NOT_FINITE",
-    "OSF_E_R_M_RANGE",
-    "OSF_E_Z_RANGE",
-    "OSF_E_INDEX",
-};
+static const char status_text[] =
+    "OSF_OK\0" "OSF_E_NULL\0" "OSF_E_IMAGE_SHORT\0" "OSF_E_IMAGE_MAGIC\0"
+    "OSF_E_IMAGE_VERSION\0" "OSF_E_IMAGE_LENGTH\0" "OSF_E_IMAGE_CRC\0" "OSF_E_IMAGE_COUNT\0"
+    "OSF_E_IMAGE_UNITS\0" "OSF_E_IMAGE_NAME\0" "OSF_E_FIELD_NOT_FINITE\0"
+    "OSF_E_FIELD_RANGE\0" "OSF_E_FIELD_DERIVED\0" "OSF_E_ENVELOPE_Z\0"
+    "OSF_E_TABLE_INVALID\0" "OSF_E_V_I_NOT_FINITE\0" "OSF_E_V_I_RANGE\0"
+    "OSF_E_RHO_NOT_FINITE\0" "OSF_E_RHO_RANGE\0" "OSF_E_GAMMA_NOT_FINITE\0"
+    "OSF_E_GAMMA_RANGE\0" "OSF_E_R_M_NOT_FINITE\0" "OSF_E_R_M_RANGE\0" "OSF_E_Z_RANGE\0"
+    "OSF_E_INDEX\0";
 
-static const char *const field_names[OSF_FIELD_COUNT] = {
-    "none",
-    "g", "mass", "inv_mass", "rm_cutoff", "rm_ext_lo", "rm_ext_hi", "z_fit_min",
-    "z_fit_max", "v_i_min", "v_i_max", "rho_min", "rho_max", "gamma_max",
-    "h", "d_ref", "s", "n_fill", "i_chute", "c_z", "s_fb", "i_fb", "r_m_test", "v_i_test",
-    "c_k_test", "cos_gamma_test", "sqrt_s", "s_1p5", "ck_prefactor", "hn",
-};
+static const char field_text[] =
+    "none\0" "g\0" "mass\0" "inv_mass\0" "rm_cutoff\0" "rm_ext_lo\0" "rm_ext_hi\0"
+    "z_fit_min\0" "z_fit_max\0" "v_i_min\0" "v_i_max\0" "rho_min\0" "rho_max\0"
+    "gamma_max\0" "h\0" "d_ref\0" "s\0" "n_fill\0" "i_chute\0" "c_z\0" "s_fb\0" "i_fb\0"
+    "r_m_test\0" "v_i_test\0" "c_k_test\0" "cos_gamma_test\0" "sqrt_s\0" "s_1p5\0"
+    "ck_prefactor\0" "hn\0";
 
-OSF_STATIC_ASSERT(sizeof(status_names) / sizeof(status_names[0]) == (size_t)OSF_STATUS_COUNT,
-                  status_names_complete);
-OSF_STATIC_ASSERT(sizeof(field_names) / sizeof(field_names[0]) == (size_t)OSF_FIELD_COUNT,
-                  field_names_complete);
+/* The i-th NUL-terminated name of text (size bytes, count names), or "?" past the end.
+ * The whole string is scanned (a fixed bound, no early exit): diagnostics only. */
+static const char *nth_name(const char *text, size_t size, uint32_t count, uint32_t i)
+{
+    const char *name = text;
+    uint32_t n = 0u;
+    size_t k;
+    if (i >= count) {
+        return "?";
+    }
+    for (k = 0u; k + 1u < size; k++) {
+        if (text[k] == '\0') {
+            n++;
+            name = (n == i) ? &text[k + 1u] : name;
+        }
+    }
+    return name;
+}
 
 const char *osf_status_name(osf_status status)
 {
-    uint32_t i = (uint32_t)status;
-    return (i < (uint32_t)OSF_STATUS_COUNT) ? status_names[i] : "?";
+    return nth_name(status_text, sizeof(status_text), (uint32_t)OSF_STATUS_COUNT,
+                    (uint32_t)status);
 }
 
 const char *osf_field_name(osf_field field)
 {
-    uint32_t i = (uint32_t)field;
-    return (i < (uint32_t)OSF_FIELD_COUNT) ? field_names[i] : "?";
+    return nth_name(field_text, sizeof(field_text), (uint32_t)OSF_FIELD_COUNT,
+                    (uint32_t)field);
 }

@@ -24,7 +24,13 @@ OSF_STATIC_ASSERT(OSF_FIELD_HN - OSF_FIELD_H + 1 == (int)OSF_IMAGE_PROFILE_F64, 
 OSF_STATIC_ASSERT(OSF_MAX_PROFILES >= 1 && OSF_MAX_PROFILES <= 1024, max_profiles);
 OSF_STATIC_ASSERT(OSF_IMAGE_MAX_BYTES < 0x7FFFFFFFu, image_size);
 
-static void set_diag(osf_diag *diag, osf_field field, int32_t profile, uint32_t offset)
+osf_field osf__field_at(osf_field first, uint32_t i)
+{
+    return (osf_field)((uint32_t)first + i);
+}
+
+OSF_NOINLINE static void set_diag(osf_diag *diag, osf_field field, int32_t profile,
+                                  uint32_t offset)
 {
     if (diag != NULL) {
         diag->field = field;
@@ -43,7 +49,7 @@ static void zero_table(osf_table *t)
 }
 
 /* A name field: printable ASCII, NUL terminated, NUL padded. */
-static bool name_ok(const uint8_t *src, char *dst)
+OSF_NOINLINE static bool name_ok(const uint8_t *src, char *dst)
 {
     bool ended = false;
     uint32_t i;
@@ -139,33 +145,6 @@ static bool close_rel(osf_param a, osf_param b)
     return d <= OSF_R(OSF_KIND_RTOL) * m;
 }
 
-/* Kernel constants from the decoded fields; consistency of the precomputed ones. */
-static osf_field derive(const osf_table *t, osf_profile *p, osf_param sqrt_s, osf_param s_1p5,
-                        osf_param ck_pre, osf_param hn)
-{
-    osf_param ck_ref;
-    if (!close_rel(sqrt_s * sqrt_s, p->s)) {
-        return OSF_FIELD_SQRT_S;
-    }
-    if (!close_rel(s_1p5, p->s * sqrt_s)) {
-        return OSF_FIELD_S_1P5;
-    }
-    if (!close_rel(hn, p->h * p->n_fill)) {
-        return OSF_FIELD_HN;
-    }
-    ck_ref = (OSF_R(2.0) * sqrt_s / p->d_ref - p->s_fb * p->i_fb / p->s) * p->c_z / p->i_chute;
-    if (!close_rel(ck_pre, ck_ref)) {
-        return OSF_FIELD_CK_PREFACTOR;
-    }
-    p->k_rm = s_1p5 * t->inv_mass;
-    p->k_zc = hn * p->c_z;
-    p->k_zr = p->k_zc * p->k_rm;
-    p->k_zg = hn * t->g * p->d_ref;
-    p->k_ck = ck_pre;
-    p->k_f = OSF_R(0.5) * p->s;
-    return OSF_FIELD_NONE;
-}
-
 /* Z at the corners of the envelope: Z rises with rho and V_i, falls with cos(gamma). */
 static bool envelope_z_ok(const osf_table *t, const osf_profile *p)
 {
@@ -203,7 +182,7 @@ osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *
     uint32_t bi = 0u;
     osf_status st = check_fields(f64, header_range, H_F64_COUNT, &bi);
     if (st != OSF_OK) {
-        *bad = (osf_field)((uint32_t)OSF_FIELD_G + bi);
+        *bad = osf__field_at(OSF_FIELD_G, bi);
         return st;
     }
     t->g = dec(f64, 0u);
@@ -234,15 +213,13 @@ osf_status osf__load_header_fields(const uint8_t *f64, osf_table *t, osf_field *
     return OSF_OK;
 }
 
-osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
-                                    const osf_table *t, osf_profile *p, osf_field *bad)
+osf_status osf__load_profile_fields(const uint8_t *f64, osf_profile *p, osf_field *bad)
 {
     uint32_t bi = 0u;
     osf_status st = check_fields(f64, profile_range, OSF_IMAGE_PROFILE_F64, &bi);
 
-    (void)hdr_f64; /* double/float: t holds the header in the kind's own type */
     if (st != OSF_OK) {
-        *bad = (osf_field)((uint32_t)OSF_FIELD_H + bi);
+        *bad = osf__field_at(OSF_FIELD_H, bi);
         return st;
     }
     p->h = dec(f64, 0u);
@@ -257,12 +234,45 @@ osf_status osf__load_profile_fields(const uint8_t *hdr_f64, const uint8_t *f64,
     p->v_i_test = dec(f64, 9u);
     p->c_k_test = dec(f64, 10u);
     p->cos_gamma_test = dec(f64, 11u);
-    *bad = derive(t, p, dec(f64, 12u), dec(f64, 13u), dec(f64, 14u), dec(f64, 15u));
-    if (*bad != OSF_FIELD_NONE) {
-        return OSF_E_FIELD_DERIVED;
+    return OSF_OK;
+}
+
+/* The precomputed fields 12..15 against their sources (the decoded p). */
+osf_field osf__load_profile_derived(const uint8_t *f64, const osf_profile *p)
+{
+    osf_param sqrt_s = dec(f64, 12u);
+    osf_param ck_ref;
+    if (!close_rel(sqrt_s * sqrt_s, p->s)) {
+        return OSF_FIELD_SQRT_S;
     }
+    if (!close_rel(dec(f64, 13u), p->s * sqrt_s)) {
+        return OSF_FIELD_S_1P5;
+    }
+    if (!close_rel(dec(f64, 15u), p->h * p->n_fill)) {
+        return OSF_FIELD_HN;
+    }
+    ck_ref = (OSF_R(2.0) * sqrt_s / p->d_ref - p->s_fb * p->i_fb / p->s) * p->c_z / p->i_chute;
+    if (!close_rel(dec(f64, 14u), ck_ref)) {
+        return OSF_FIELD_CK_PREFACTOR;
+    }
+    return OSF_FIELD_NONE;
+}
+
+/* Kernel constants from the checked fields, then the envelope's Z. */
+osf_status osf__load_profile_kernel(const uint8_t *hdr_f64, const uint8_t *f64,
+                                    const osf_table *t, osf_profile *p, osf_field *bad)
+{
+    osf_param hn = dec(f64, 15u);
+    (void)hdr_f64; /* double/float: t holds the header in the kind's own type */
+    p->k_rm = dec(f64, 13u) * t->inv_mass;
+    p->k_zc = hn * p->c_z;
+    p->k_zr = p->k_zc * p->k_rm;
+    p->k_zg = hn * t->g * p->d_ref;
+    p->k_ck = dec(f64, 14u);
+    p->k_f = OSF_R(0.5) * p->s;
     if (!envelope_z_ok(t, p)) {
-        return OSF_E_ENVELOPE_Z; /* *bad stays OSF_FIELD_NONE */
+        *bad = OSF_FIELD_NONE; /* OSF_E_ENVELOPE_Z names no field */
+        return OSF_E_ENVELOPE_Z;
     }
     return OSF_OK;
 }
@@ -365,7 +375,14 @@ static osf_status load_profile(const uint8_t *image, uint32_t rec_off, int32_t i
     }
     {
         osf_field bad = OSF_FIELD_NONE;
-        osf_status st = osf__load_profile_fields(image + H_F64, rec + P_F64, t, p, &bad);
+        osf_status st = osf__load_profile_fields(rec + P_F64, p, &bad);
+        if (st == OSF_OK) {
+            bad = osf__load_profile_derived(rec + P_F64, p);
+            st = (bad == OSF_FIELD_NONE) ? OSF_OK : OSF_E_FIELD_DERIVED;
+        }
+        if (st == OSF_OK) {
+            st = osf__load_profile_kernel(image + H_F64, rec + P_F64, t, p, &bad);
+        }
         if (st != OSF_OK) {
             /* OSF_E_ENVELOPE_Z names no field: the record's offset */
             uint32_t at = (bad == OSF_FIELD_NONE)

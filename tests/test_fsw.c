@@ -295,6 +295,8 @@ static void test_profile_checks(const uint8_t *img, size_t len)
               (int)d.profile, (unsigned)d.offset);
 }
 
+static void names(void);
+
 static void test_null_args(const uint8_t *img, size_t len)
 {
     osf_input in;
@@ -321,10 +323,52 @@ static void test_null_args(const uint8_t *img, size_t len)
     OSF_CHECK(load(img, len), "reload");
     OSF_CHECK(osf_profile_at(&tab, tab.count, &in, osfh_ratio(0.05), &pr) == OSF_E_INDEX,
               "profile_at index == count");
-    OSF_CHECK(strcmp(osf_status_name(OSF_E_RHO_RANGE), "OSF_E_RHO_RANGE") == 0, "status name");
     OSF_CHECK(strcmp(osf_status_name((osf_status)999), "?") == 0, "unknown status name");
-    OSF_CHECK(strcmp(osf_field_name(OSF_FIELD_C_Z), "c_z") == 0, "field name");
     OSF_CHECK(strcmp(osf_field_name((osf_field)999), "?") == 0, "unknown field name");
+    names();
+}
+
+/* Every status is named by its enum identifier, every field by its image name (the
+ * lists here are written from include/osf.h and the README's byte map, not generated). */
+#define NAME_OF(e) {e, #e}
+static void names(void)
+{
+    static const struct {
+        osf_status s;
+        const char *name;
+    } st[] = {
+        NAME_OF(OSF_OK), NAME_OF(OSF_E_NULL), NAME_OF(OSF_E_IMAGE_SHORT),
+        NAME_OF(OSF_E_IMAGE_MAGIC), NAME_OF(OSF_E_IMAGE_VERSION), NAME_OF(OSF_E_IMAGE_LENGTH),
+        NAME_OF(OSF_E_IMAGE_CRC), NAME_OF(OSF_E_IMAGE_COUNT), NAME_OF(OSF_E_IMAGE_UNITS),
+        NAME_OF(OSF_E_IMAGE_NAME), NAME_OF(OSF_E_FIELD_NOT_FINITE), NAME_OF(OSF_E_FIELD_RANGE),
+        NAME_OF(OSF_E_FIELD_DERIVED), NAME_OF(OSF_E_ENVELOPE_Z), NAME_OF(OSF_E_TABLE_INVALID),
+        NAME_OF(OSF_E_V_I_NOT_FINITE), NAME_OF(OSF_E_V_I_RANGE), NAME_OF(OSF_E_RHO_NOT_FINITE),
+        NAME_OF(OSF_E_RHO_RANGE), NAME_OF(OSF_E_GAMMA_NOT_FINITE), NAME_OF(OSF_E_GAMMA_RANGE),
+        NAME_OF(OSF_E_R_M_NOT_FINITE), NAME_OF(OSF_E_R_M_RANGE), NAME_OF(OSF_E_Z_RANGE),
+        NAME_OF(OSF_E_INDEX),
+    };
+    static const char *const fields[] = {
+        "none", "g", "mass", "inv_mass", "rm_cutoff", "rm_ext_lo", "rm_ext_hi", "z_fit_min",
+        "z_fit_max", "v_i_min", "v_i_max", "rho_min", "rho_max", "gamma_max", "h", "d_ref",
+        "s", "n_fill", "i_chute", "c_z", "s_fb", "i_fb", "r_m_test", "v_i_test", "c_k_test",
+        "cos_gamma_test", "sqrt_s", "s_1p5", "ck_prefactor", "hn",
+    };
+    size_t i;
+    OSF_CHECK(sizeof(st) / sizeof(st[0]) == (size_t)OSF_STATUS_COUNT, "every status listed");
+    for (i = 0; i < sizeof(st) / sizeof(st[0]); i++) {
+        OSF_CHECK(strcmp(osf_status_name(st[i].s), st[i].name) == 0, "status %d named %s, got %s",
+                  (int)st[i].s, st[i].name, osf_status_name(st[i].s));
+    }
+    OSF_CHECK(sizeof(fields) / sizeof(fields[0]) == (size_t)OSF_FIELD_COUNT, "every field listed");
+    OSF_CHECK(OSF_FIELD_NONE == 0 && OSF_FIELD_C_Z == 19 && OSF_FIELD_HN == 29, "field order");
+    for (i = 0; i < sizeof(fields) / sizeof(fields[0]); i++) {
+        OSF_CHECK(strcmp(osf_field_name((osf_field)i), fields[i]) == 0, "field %d named %s, got %s",
+                  (int)i, fields[i], osf_field_name((osf_field)i));
+    }
+    OSF_CHECK(strcmp(osf_field_name((osf_field)OSF_FIELD_COUNT), "?") == 0, "field past the end");
+    OSF_CHECK(strcmp(osf_status_name((osf_status)OSF_STATUS_COUNT), "?") == 0,
+              "status past the end");
+    OSF_CHECK(strcmp(osf_status_name((osf_status)-1), "?") == 0, "negative status");
 }
 
 static int result_zeroed(void)

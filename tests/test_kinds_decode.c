@@ -154,6 +154,17 @@ static void edge_patterns(void)
     }
 }
 
+/* A wide value from a binary64 pattern, through the loader's field reader (LE bytes). */
+static void wide_of(osf_fxw *w, uint64_t bits)
+{
+    uint8_t le[8];
+    int k;
+    for (k = 0; k < 8; k++) {
+        le[k] = (uint8_t)(bits >> (8 * k));
+    }
+    osf__fxw_field(w, le, 0u);
+}
+
 /* osf_fxw against long double: products, quotients, differences, rounding to Q. */
 static void wide_arith(void)
 {
@@ -166,8 +177,8 @@ static void wide_arith(void)
         long double r[3], want[3];
         int k;
         osf_fxw w[3];
-        osf__fxw_bits(&wa, ba);
-        osf__fxw_bits(&wb, bb);
+        wide_of(&wa, ba);
+        wide_of(&wb, bb);
         osf__fxw_mul(&w[0], &wa, &wb);
         osf__fxw_div(&w[1], &wa, &wb);
         osf__fxw_sub(&w[2], &wa, &wb);
@@ -250,6 +261,13 @@ static void wide_edges(void)
     osf__fxw_scale2(&r, -3);
     OSF_CHECK(wv(&r) == 0.1875L, "1.5 x 2^-3");
     OSF_CHECK(osf__fxw_to_q(&z, 40u, &v) && v == 0, "0 to Q40");
+    OSF_CHECK(osf__fxw_to_q(&b, 2u, &v) && v == -5, "-1.25 to Q2 = -5, got %lld", (long long)v);
+    r = a;
+    osf__fxw_scale2(&r, 64); /* 1.5 x 2^64 >= 2^63 */
+    v = 7;
+    OSF_CHECK(!osf__fxw_to_q(&r, 0u, &v) && v == 7, "1.5 x 2^64 to Q0: refused");
+    osf__fxw_scale2(&r, -4); /* 1.5 x 2^60 fits */
+    OSF_CHECK(osf__fxw_to_q(&r, 0u, &v) && v == 3 * (INT64_C(1) << 59), "1.5 x 2^60 to Q0");
     /* (2^32 + 1)(2^32 - 1) / 2 = 2^63 - 1/2: rounds (tie, to even) to 2^63, refused */
     {
         osf_fxw p, q2;
