@@ -5,9 +5,9 @@
  * Notation: "Qn" = integer holding round(x * 2^n); i32/i64 signed, u32/u64 unsigned.
  * Storage is int32 except osf_force and the read-only table parameters (int64); every
  * product is formed in 64 bits (96 for the F_max chain) and narrowed with explicit
- * round-to-nearest (ties toward +inf, computed on a biased unsigned value: no right shift
- * of a negative number, no signed overflow). Table decode is correctly rounded (ties to
- * even).
+ * round-to-nearest (ties toward +inf, computed on the value biased by 2^62 to be
+ * non-negative: no right shift of a negative number, no signed overflow, no unsigned
+ * wrap). Table decode is correctly rounded (ties to even).
  *
  * RANGE TABLE - every quantity and intermediate of the fixed kind, min/max over what the
  * validator accepts (absolute limits of osf_config.h, narrowed by the fixed-only limits
