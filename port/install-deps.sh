@@ -51,9 +51,10 @@ if [ "$(id -u)" -ne 0 ]; then
   SUDO="sudo"
 fi
 echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update
-$SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+# sudo resets the environment (env_reset), so an exported DEBIAN_FRONTEND would not reach
+# apt-get through it: pass it on the command line, via env, in both cases.
+$SUDO env DEBIAN_FRONTEND=noninteractive apt-get update
+$SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
 
 # Verify: a package that installed but still fails its probe is an error, not a warning.
 for entry in "${PKGS[@]}"; do
