@@ -48,11 +48,11 @@ $(ASSURE)/fuzz/fuzz_csv: tests/fuzz/fuzz_csv.c $(FUZZ_HDR) $(FSW_SRC) host_sim/t
 
 fuzz-bins: $(addprefix $(ASSURE)/fuzz/fuzz_,$(FUZZ_TARGETS))
 
-# FUZZ_RUN_SECONDS per target; the CSV reader is host code, fuzzed once (double build).
+# FUZZ_RUN_SECONDS per target. The CSV target runs in every kind: the reader is host code,
+# but each kind's osf-tablegen self-checks its table through that kind's flight loader.
 FUZZ_RUN_SECONDS ?= $(FUZZ_SECONDS)
 fuzz-kind: fuzz-bins
 	@for t in $(FUZZ_TARGETS); do \
-	    if [ $$t = csv ] && [ $(NUMERIC) != double ]; then continue; fi; \
 	    sh tests/fuzz/run.sh $(NUMERIC) $$t $(ASSURE)/fuzz/fuzz_$$t $(FUZZ_RUN_SECONDS) \
 	        $(ASSURE)/fuzz tests/fuzz/corpus/$$t || exit 1; \
 	done
