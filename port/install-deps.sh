@@ -53,8 +53,10 @@ fi
 echo "install-deps: installing ${missing[*]}"
 # sudo resets the environment (env_reset), so an exported DEBIAN_FRONTEND would not reach
 # apt-get through it: pass it on the command line, via env, in both cases.
-$SUDO env DEBIAN_FRONTEND=noninteractive apt-get update
-$SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+# A fresh cloud VM may still hold the dpkg lock (unattended upgrades at boot): wait for it.
+LOCK_WAIT=(-o DPkg::Lock::Timeout=600)
+$SUDO env DEBIAN_FRONTEND=noninteractive apt-get "${LOCK_WAIT[@]}" update
+$SUDO env DEBIAN_FRONTEND=noninteractive apt-get "${LOCK_WAIT[@]}" install -y --no-install-recommends "${missing[@]}"
 
 # Verify: a package that installed but still fails its probe is an error, not a warning.
 for entry in "${PKGS[@]}"; do
