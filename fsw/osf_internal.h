@@ -47,6 +47,22 @@ void osf__load_rm_range(const uint8_t *f64, osf_table *t);
 void osf__zero_profile(osf_profile_result *r);
 void osf__zero_result(osf_result *r);
 
+/* osf_predict's envelope, one profile at a time (i = 0 starts it) from its F_max and flags,
+ * passed by value so they stay in registers (through a result pointer the M4F reloads them:
+ * 2 instructions a profile); the mean is the kind's own (its sum differs). */
+static inline void osf__envelope_add(osf_envelope *e, uint32_t i, osf_force f,
+                                     uint32_t flags)
+{
+    if (i == 0u || f > e->max) {
+        e->max = f;
+        e->max_index = i;
+    }
+    if (i == 0u || f < e->min) {
+        e->min = f;
+    }
+    e->flags |= flags;
+}
+
 /*
  * Shared gate of predict and profile_at: OSF_E_NULL (t or in NULL), OSF_E_TABLE_INVALID
  * (not loaded, or count overwritten after load), else OSF_OK. Inline so that the caller's

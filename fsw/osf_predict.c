@@ -112,15 +112,8 @@ osf_status osf_predict(const osf_table *table, const osf_input *input, osf_resul
         osf_real r_m = p->k_rm * c.rho;
         osf_real z = p->k_zr * c.rho - p->k_zg * c.u;
         eval(table, p, &c, r_m, z, r);
-        if (i == 0u || r->f_max > result->envelope.max) {
-            result->envelope.max = r->f_max;
-            result->envelope.max_index = i;
-        }
-        if (i == 0u || r->f_max < result->envelope.min) {
-            result->envelope.min = r->f_max;
-        }
+        osf__envelope_add(&result->envelope, i, r->f_max, r->flags);
         sum += r->f_max;
-        result->envelope.flags |= r->flags;
     }
     result->count = table->count;
     result->envelope.mean = sum / (osf_real)table->count;

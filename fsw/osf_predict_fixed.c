@@ -244,17 +244,10 @@ osf_status osf_predict(const osf_table *table, const osf_input *input, osf_resul
         int32_t z = (int32_t)osf__fx_rnd(a - b, OSF_FXQ_Z56 - OSF_Q_RATIO); /* Q26 */
         uint64_t f;
         eval(table, p, &c, r_m, z, r);
-        if (i == 0u || r->f_max > result->envelope.max) {
-            result->envelope.max = r->f_max;
-            result->envelope.max_index = i;
-        }
-        if (i == 0u || r->f_max < result->envelope.min) {
-            result->envelope.min = r->f_max;
-        }
+        osf__envelope_add(&result->envelope, i, r->f_max, r->flags);
         f = (uint64_t)r->f_max;
         sum_hi += f >> 10;
         sum_lo += (uint32_t)(f & 1023u);
-        result->envelope.flags |= r->flags;
     }
     result->count = table->count;
     result->envelope.mean = mean_of(sum_hi, sum_lo, table->count);
