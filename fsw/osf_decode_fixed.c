@@ -265,8 +265,6 @@ static bool fxw_to_q(fxv a, uint32_t q, int64_t *out)
 {
     int64_t sh;
     uint64_t keep;
-    uint64_t rem;
-    uint64_t half;
     uint32_t n;
     if (a.m == 0u) {
         *out = 0;
@@ -281,18 +279,7 @@ static bool fxw_to_q(fxv a, uint32_t q, int64_t *out)
         return true;
     }
     n = (uint32_t)(-sh);
-    if (n == 64u) {
-        keep = 0u;
-        rem = a.m;
-        half = TOP_BIT;
-    } else {
-        keep = a.m >> n;
-        rem = a.m & ((UINT64_C(1) << n) - 1u);
-        half = UINT64_C(1) << (n - 1u);
-    }
-    if (rem > half || (rem == half && (keep & 1u) != 0u)) {
-        keep++;
-    }
+    keep = osf__shr_rne(a.m, n);
     if (keep > (uint64_t)INT64_MAX) {
         return false;
     }
@@ -375,13 +362,7 @@ osf_fxd osf__fx_decode(uint64_t bits, uint32_t q, int64_t *out)
     } else if (s <= -54) {
         keep = 0u;
     } else {
-        uint32_t n = (uint32_t)(-s);
-        uint64_t half = UINT64_C(1) << (n - 1u);
-        uint64_t rem = m & ((half << 1) - 1u);
-        keep = m >> n;
-        if (rem > half || (rem == half && (keep & 1u) != 0u)) {
-            keep++;
-        }
+        keep = osf__shr_rne(m, (uint32_t)(-s));
     }
     *out = ((bits >> 63) != 0u) ? -(int64_t)keep : (int64_t)keep;
     return OSF_FXD_OK;

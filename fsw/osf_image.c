@@ -71,8 +71,6 @@ static uint32_t f64_to_f32_bits(uint64_t bits)
     int32_t biased;
     uint32_t shift;
     uint64_t keep;
-    uint64_t rem;
-    uint64_t half;
 
     if (exp == 0 && sig == 0u) {
         return sign;
@@ -95,12 +93,7 @@ static uint32_t f64_to_f32_bits(uint64_t bits)
         shift += (uint32_t)extra;
         biased = 0;
     }
-    keep = sig >> shift;
-    rem = sig & ((1ULL << shift) - 1u);
-    half = 1ULL << (shift - 1u);
-    if (rem > half || (rem == half && (keep & 1u) != 0u)) {
-        keep++;
-    }
+    keep = osf__shr_rne(sig, shift);
     if (biased == 0) {
         /* subnormal; a carry into bit 23 yields the smallest normal, as it should */
         return sign | (uint32_t)keep;

@@ -43,6 +43,21 @@ osf_status osf__load_profile_kernel(const uint8_t *hdr_f64, const uint8_t *f64,
 /** After every profile: rm_lo / rm_hi = header factors x lowest / highest tested R_m. */
 void osf__load_rm_range(const uint8_t *f64, osf_table *t);
 
+/* round(m / 2^n) to nearest, ties to even, for n in [1, 64]: the one rounding of every
+ * binary64 decode (the float kind's narrowing, the fixed kind's Q values). Two shifts and
+ * a mask that wraps to all ones at n = 64, so no shift count reaches 64. */
+static inline uint64_t osf__shr_rne(uint64_t m, uint32_t n)
+{
+    uint32_t n1 = n - 1u;
+    uint64_t half = UINT64_C(1) << n1;
+    uint64_t keep = (m >> n1) >> 1;
+    uint64_t rem = m & ((half << 1) - 1u);
+    if (rem > half || (rem == half && (keep & 1u) != 0u)) {
+        keep++;
+    }
+    return keep;
+}
+
 /* osf_result.c: outputs zeroed and flagged OSF_FLAG_INVALID (every error path). */
 void osf__zero_profile(osf_profile_result *r);
 void osf__zero_result(osf_result *r);
