@@ -5,7 +5,9 @@
 # tests/target/bench_target.c; the cycle estimates of cycles.awk on Cortex-M).
 # Per-profile figures are the slope between the 16- and the 8-profile table, rounded up:
 # the worst input's for predict (and its cycles); the per-call part is what a 16-profile
-# call costs beyond 16 profiles.
+# call costs beyond 16 profiles. The calls on the 32-profile table (OSF_MAX_PROFILES of the
+# default build, after the verify calls) give the longest call: its worst input's count
+# and, on Cortex-M, cycles.
 function ceil(x) { return x == int(x) ? x : int(x) + 1 }
 FILENAME ~ /static\.txt$/ { print; next }
 # alone.txt (alone-link.sh): "alone", or "int-helpers <names>" still taken from libgcc
@@ -67,6 +69,27 @@ END {
     if ((ncalls + 2) in cnt) {
         print k ".insns_table_verify_" p16 " " cnt[ncalls + 1]
         print k ".insns_table_verify_" p8 " " cnt[ncalls + 2]
+    }
+    # osf_predict on the 32-profile table, one call per input after the two verify calls
+    if (p32 != "" && (ncalls + 3) in cnt) {
+        w32 = 0
+        for (i = 0; i < ninputs; i++) {
+            a = ncalls + 3 + i
+            if (!(a in cnt)) { print "bench-metrics.awk: " k ": trace counts of the 32-profile calls incomplete" > "/dev/stderr"; exit 1 }
+            if (cnt[a] > w32) w32 = cnt[a]
+        }
+        print k ".insns_per_call_" p32 " " w32
+        if (havecyc) {
+            c32 = w32c = 0
+            for (i = 0; i < ninputs; i++) {
+                a = ncalls + 3 + i
+                if (!(a in cyc)) { print "bench-metrics.awk: " k ": cycle estimates of the 32-profile calls incomplete" > "/dev/stderr"; exit 1 }
+                if (cyc[a] > c32) c32 = cyc[a]
+                if (wsc[a] > w32c) w32c = wsc[a]
+            }
+            print k ".cycles_per_call_" p32 "_est " c32
+            print k ".cycles_per_call_" p32 "_per_wait_state " w32c
+        }
     }
     if (havehook && tick > 0) { crosscheck(2, "hook_minus_trace_" p16); crosscheck(3, "hook_minus_trace_" p8) }
 }

@@ -10,6 +10,7 @@
  *   call 2+2i: osf_predict(t16, input i)   call 3+2i: osf_predict(t8, input i)
  *   call 2+2n (n inputs, after the "calls" count): osf_table_load(osft_t32), the largest
  *   call 3+2n: osf_table_verify(t16)       call 4+2n: osf_table_verify(t8)
+ *   call 5+2n+i: osf_predict(t32, input i), the longest call a default build can make
  * Pass 2 runs the same calls between two reads of the port's counter (osf_port.h) and
  * prints the differences ("hook" lines): cycles on hardware; under QEMU with -icount
  * shift=0, instructions (RV32 mcycle) or instructions / 40 (Cortex-M SysTick), a
@@ -69,6 +70,10 @@ static void pass_trace(void)
     osf_bench_mark();
     expect_ok(osf_table_verify(&tab8), "verify t8", 0);
     osf_bench_mark();
+    for (i = 0; i < OSFT_INPUTS; i++) {
+        expect_ok(osf_predict(&tab32, &inputs[i], &res), "predict t32", i);
+        osf_bench_mark();
+    }
 }
 
 static void pass_hook(void)
