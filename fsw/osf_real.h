@@ -49,19 +49,43 @@ static inline void osf__k_share(osf__call *c, uint32_t open, uint32_t members)
     c->rho *= (osf_real)open / (osf_real)members;
 }
 
-/* Eq. 9: the quartic for Z >= 0, its linearization for Z < 0 (paper, section V.A). */
-static inline osf_real osf__k_j(osf_real z)
+#if defined(OSF_NUMERIC_FLOAT)
+/* A float's bit pattern as a uint32_t (C99 6.5.2.3: a union member read after another was
+ * stored reinterprets its bytes). For +0 and positive finite floats the integer order is
+ * the real order (IEEE 754 binary32, asserted: a sign bit, then a biased exponent above the
+ * fraction), and their patterns are below 2^31, so the difference of two of them, taken
+ * modulo 2^32, has bit 31 set exactly when the first is the smaller float. */
+OSF_STATIC_ASSERT(FLT_RADIX == 2 && FLT_MANT_DIG == 24 && FLT_MAX_EXP == 128 &&
+                      sizeof(osf_real) == sizeof(uint32_t),
+                  float_is_ieee_binary32);
+static inline uint32_t osf__f_bits(osf_real x)
 {
-    osf_real poly = OSF_R(1.0) +
-                    z * (-OSF_R(OSF_J1) +
-                         z * (OSF_R(OSF_J2) + z * (-OSF_R(OSF_J3) + z * (-OSF_R(OSF_J4)))));
-    osf_real lin = OSF_R(1.0) - OSF_R(OSF_J1) * z;
-    return (z < OSF_R(0.0)) ? lin : poly;
+    union {
+        osf_real r;
+        uint32_t u;
+    } v;
+    v.r = x;
+    return v.u;
 }
 
-/* Flags: one comparison and one conditional OR each, the two ends of the R_m range apart
- * (no short-circuit branch between them, no 0/1 value built per comparison). */
-static inline uint32_t osf__k_flags(const osf_table *t, osf_real r_m, osf_real z)
+/* R_m's flags, float kind: from the signs of differences of bit patterns (R_m and its three
+ * bounds are positive: the load's limits, and osf_profile_at's R_m check), branch-free and
+ * with no FPU comparison; on the M4F a float comparison is two instructions (compare, then
+ * move the FPU flags) before its conditional OR. */
+static inline uint32_t osf__k_rm_flags(const osf_table *t, osf_real r_m)
+{
+    uint32_t b = osf__f_bits(r_m);
+    uint32_t f = ((osf__f_bits(t->rm_cutoff) - b) >> 31) * OSF_FLAG_RM_ABOVE_CUTOFF;
+    f |= (((b - osf__f_bits(t->rm_lo)) | (osf__f_bits(t->rm_hi) - b)) >> 31) *
+         OSF_FLAG_RM_EXTRAPOLATED;
+    return f;
+}
+#else
+/* R_m's flags, double kind: one comparison and one conditional OR each, the two ends of the
+ * range apart (no short-circuit branch between them). On 32-bit targets the bit patterns
+ * of doubles take 64-bit differences and a trip through memory: the comparisons are
+ * cheaper there. */
+static inline uint32_t osf__k_rm_flags(const osf_table *t, osf_real r_m)
 {
     uint32_t f = 0u;
     if (r_m > t->rm_cutoff) {
@@ -73,27 +97,43 @@ static inline uint32_t osf__k_flags(const osf_table *t, osf_real r_m, osf_real z
     if (r_m > t->rm_hi) {
         f |= OSF_FLAG_RM_EXTRAPOLATED;
     }
-    if (z < t->z_fit_min) {
-        f |= OSF_FLAG_Z_BELOW_FIT;
-    }
-    if (z >= t->z_fit_max) {
-        f |= OSF_FLAG_Z_ABOVE_FIT;
-    }
     return f;
 }
+#endif
 
-/* Eqs. 8-10 and 1 for one profile at mass ratio r_m and scaling parameter z. */
+/*
+ * Eqs. 8-10 and 1 for one profile at mass ratio r_m and scaling parameter z. Eq. 9: the
+ * quartic for Z >= 0 and its linearization for Z < 0 (paper, section V.A), with
+ * Z's flag on the same side: z_fit_min is in [-2, 0] and z_fit_max in (0, 1.2] (the load's
+ * limits), so only a negative Z can be below the fit and only a non-negative one at or
+ * above its end; one comparison each.
+ */
 static inline void osf__k_eval(const osf_table *t, const osf_profile *p, const osf__call *c,
                                osf_real r_m, osf_real z, osf_profile_result *out)
 {
-    osf_real j = osf__k_j(z);
-    osf_real ck = p->k.ck * j;
+    uint32_t f = osf__k_rm_flags(t, r_m);
+    osf_real j;
+    osf_real ck;
+    if (z < OSF_R(0.0)) {
+        j = OSF_R(1.0) - OSF_R(OSF_J1) * z;
+        if (z < t->z_fit_min) {
+            f |= OSF_FLAG_Z_BELOW_FIT;
+        }
+    } else {
+        j = OSF_R(1.0) +
+            z * (-OSF_R(OSF_J1) +
+                 z * (OSF_R(OSF_J2) + z * (-OSF_R(OSF_J3) + z * (-OSF_R(OSF_J4)))));
+        if (z >= t->z_fit_max) {
+            f |= OSF_FLAG_Z_ABOVE_FIT;
+        }
+    }
+    ck = p->k.ck * j;
     out->r_m = r_m;
     out->z = z;
     out->j = j;
     out->c_k = ck;
     out->f_max = c->qv * p->k.f * ck;
-    out->flags = osf__k_flags(t, r_m, z);
+    out->flags = f;
 }
 
 /* osf_predict, one profile: Eq. 2 (R_m = rho k_rm) and Eq. 10, then Eqs. 8, 9, 1. */
