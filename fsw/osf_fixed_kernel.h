@@ -91,6 +91,14 @@ static inline uint32_t osf__k_rnd32_neg(uint32_t a, uint32_t b)
     return (uint32_t)(y >> 32) + (((uint32_t)y > 0x80000000u) ? 1u : 0u);
 }
 
+/* The sign bit of a - b (1 when a < b), for Q26 values whose true difference lies in
+ * (-2^31, 2^31): taken modulo 2^32 in unsigned arithmetic (no signed overflow), bit 31 of
+ * the result is the sign. */
+static inline uint32_t osf__k_lt(int32_t a, int32_t b)
+{
+    return ((uint32_t)a - (uint32_t)b) >> 31;
+}
+
 /*
  * Eq. 9: the quartic for Z >= 0, its linearisation for Z < 0. Scaling and overflow: Z is
  * Q26 in [-2, 1.2] (load-time envelope check, or the run-time check of osf_profile_at);
@@ -102,28 +110,25 @@ static inline uint32_t osf__k_rnd32_neg(uint32_t a, uint32_t b)
  * p1 = -J4 < 0; p2 = -J3 + round(Z p1) <= -J3 < 0, in [-0.638, -0.4933]; p3 = J2 +
  * round(Z p2) in [0.887, 1.652] > 0; p4 = -J1 + round(Z p3) in [-1.813, 0.169] (|4 p| <=
  * 1.813 in Q30: headroom 1.10), signed. J in [0.101, 4.63] (headroom 1.7).
+ * Z's flag into *zf on the same side: z_min is in [-2, 0] and z_max in (0, 1.2], so Z below
+ * the fit can only be a negative Z and Z at or above its end only a non-negative one; one
+ * comparison each, as the sign of a difference within [-3.2, 3.2].
  */
-static inline int32_t osf__k_j(int32_t z)
+static inline int32_t osf__k_j(const osf_table *t, int32_t z, uint32_t *zf)
 {
     int32_t z30 = z * 16; /* Z, Q30 */
     uint32_t uz;          /* Z, Q30, Z >= 0 */
     int32_t p;            /* Horner partial, Q30 (4 times the Q28 partial) */
     if (z < 0) {
+        *zf = osf__k_lt(z, t->k.z_min) * OSF_FLAG_Z_BELOW_FIT;
         return OSF_FX_ONE_Q28 - osf__k_rnd32(INT64_C(4) * (int64_t)OSF_FX_J1 * (int64_t)z30);
     }
+    *zf = (osf__k_lt(z, t->k.z_max) ^ 1u) * OSF_FLAG_Z_ABOVE_FIT;
     uz = (uint32_t)z30;
     p = 4 * (-OSF_FX_J3 - (int32_t)osf__k_rnd32_neg(uz, 4u * (uint32_t)OSF_FX_J4)); /* p2 */
     p = 4 * (OSF_FX_J2 - (int32_t)osf__k_rnd32_neg(uz, (uint32_t)-p));             /* p3 */
     p = 4 * (-OSF_FX_J1 + (int32_t)osf__k_rndu((uint64_t)uz * (uint64_t)(uint32_t)p, 32u));
     return OSF_FX_ONE_Q28 + osf__k_rnd32((int64_t)z30 * (int64_t)p);
-}
-
-/* The sign bit of a - b (1 when a < b), for Q26 values whose true difference lies in
- * (-2^31, 2^31): taken modulo 2^32 in unsigned arithmetic (no signed overflow), bit 31 of
- * the result is the sign. */
-static inline uint32_t osf__k_lt(int32_t a, int32_t b)
-{
-    return ((uint32_t)a - (uint32_t)b) >> 31;
 }
 
 /*
@@ -140,19 +145,6 @@ static inline uint32_t osf__k_rm_flags(const osf_table *t, osf_ratio r_m)
 }
 
 /*
- * Flags of Z (Q26): z_min is in [-2, 0] and z_max in (0, 1.2], so Z below the fit can only
- * be a negative Z and Z at or above its end only a non-negative one; one comparison each,
- * as the sign of a difference within [-3.2, 3.2].
- */
-static inline uint32_t osf__k_z_flags(const osf_table *t, osf_ratio z)
-{
-    if (z < 0) {
-        return osf__k_lt(z, t->k.z_min) * OSF_FLAG_Z_BELOW_FIT;
-    }
-    return (osf__k_lt(z, t->k.z_max) ^ 1u) * OSF_FLAG_Z_ABOVE_FIT;
-}
-
-/*
  * Eqs. 8 and 1 for one profile. Scaling and overflow: C_k = k_ck J (both positive) is
  * exact in Q56 uint64 (<= 23.1, headroom 11), rounded to Q26 for the result (headroom
  * 1.38) and to Q27 in 32 unsigned bits for F_max (<= 23.1 < 32, headroom 1.38); qs = qv
@@ -163,7 +155,8 @@ static inline uint32_t osf__k_z_flags(const osf_table *t, osf_ratio z)
 static inline void osf__k_eval(const osf_table *t, const osf_profile *p, const osf__call *c,
                                int32_t r_m, int32_t z, osf_profile_result *out)
 {
-    int32_t j = osf__k_j(z); /* Q28, > 0 */
+    uint32_t zf;
+    int32_t j = osf__k_j(t, z, &zf); /* Q28, > 0 */
     uint64_t ck56 = (uint64_t)(uint32_t)p->k.ck * (uint64_t)(uint32_t)j;
     uint32_t ck27 = (uint32_t)osf__k_rndu(ck56, OSF_Q_K_CK + OSF_FXQ_J - OSF_FXQ_CK_F);
     /* qs = qv k_f: Q45 x Q21 rounded by 32 bits to Q34 (the value of the Q44 x Q21
@@ -176,7 +169,7 @@ static inline void osf__k_eval(const osf_table *t, const osf_profile *p, const o
     out->j = (osf_ratio)j26;
     out->c_k = (osf_ratio)osf__k_rndu(ck56, OSF_Q_K_CK + OSF_FXQ_J - OSF_Q_RATIO);
     out->f_max = (osf_force)osf__k_mulu_rnd32(qs, ck27); /* Q35 x Q27 -> Q30 */
-    out->flags = osf__k_rm_flags(t, r_m) | osf__k_z_flags(t, z);
+    out->flags = osf__k_rm_flags(t, r_m) | zf;
 }
 
 /*
