@@ -8,7 +8,8 @@
  *     the exact order;
  *   - the edges: zeros, equal and opposite operands, scaling, rounding to Q at 2^63;
  *   - every helper bit for bit at its carry and remainder edges against 128-bit integer
- *     arithmetic of the rules it documents.
+ *     arithmetic of the rules it documents;
+ *   - rounding to Q at every shift with the kept, half and sticky bits set one by one.
  * The decode of the fields themselves: tests/test_decode_binary64.c.
  * Usage: test_fixed_wide
  */
@@ -338,10 +339,74 @@ static void wide_exact(void)
     }
 }
 
+/*
+ * Rounding to Q (osf__fxw_to_q) decided by the low bits alone: round(m / 2^n) to nearest,
+ * ties to even, for every shift n in [1, 64] (m 2^-n to Q0) of mantissas built bit by bit
+ * as keep 2^n + half 2^(n-1) + rest: keep's two low bits 00, 01, 10 and 11 (the tie goes
+ * to even: down on 00 and 10, up on 01 and 11), the half bit clear or set, and rest 0 (an
+ * exact tie), one bit at 0, 31, 32 (the two sides of the 32-bit word boundary, where the
+ * shifts above 32 look only at the high word for the kept and half bits) or n - 2, or all
+ * n - 1 bits below the half. The expected value is integer arithmetic on the parts (keep,
+ * plus 1 when half is set and rest != 0 or keep is odd), not a shift of m; both signs.
+ */
+static void wide_to_q_rounding_bits(void)
+{
+    unsigned n;
+    for (n = 1u; n <= 64u; n++) {
+        const unsigned rest_bits[] = {0u, 31u, 32u, n - 2u};
+        uint64_t keep_top = n == 64u ? 0u : UINT64_C(1) << (63u - n); /* bit 63 of m */
+        unsigned low, half, r;
+        for (low = 0u; low < 4u; low++) {
+            /* keep in [2^(63-n), 2^(64-n)) with the low bits given (where it has them) */
+            uint64_t keep;
+            if (n == 64u) {
+                keep = 0u;
+            } else if (n == 63u) {
+                keep = 1u;
+            } else {
+                keep = keep_top | low;
+            }
+            for (half = 0u; half < 2u; half++) {
+                for (r = 0u; r < 6u; r++) {
+                    uint64_t rest = 0u, m, want;
+                    int neg;
+                    if (r >= 1u && r <= 4u) {
+                        if (rest_bits[r - 1u] >= n - 1u) {
+                            continue; /* not below the half bit */
+                        }
+                        rest = UINT64_C(1) << rest_bits[r - 1u];
+                    } else if (r == 5u) {
+                        if (n < 2u) {
+                            continue;
+                        }
+                        rest = (UINT64_C(1) << (n - 1u)) - 1u;
+                    }
+                    m = (n == 64u ? 0u : keep << n) | ((uint64_t)half << (n - 1u)) | rest;
+                    if ((m >> 63) == 0u) {
+                        continue; /* n = 64 with the half bit clear: not a wide mantissa */
+                    }
+                    want = keep + ((half != 0u && (rest != 0u || (keep & 1u) != 0u)) ? 1u : 0u);
+                    for (neg = 0; neg < 2; neg++) {
+                        osf_fxw a = fxw_make(m, -(int)n, neg);
+                        int64_t v = 7;
+                        int64_t w = neg ? -(int64_t)want : (int64_t)want;
+                        OSF_CHECK(osf__fxw_to_q(&a, 0u, &v) && v == w,
+                                  "to_q %016llx 2^-%u (keep %llx, half %u, rest %llx, neg %d): "
+                                  "got %lld want %lld",
+                                  (unsigned long long)m, n, (unsigned long long)keep, half,
+                                  (unsigned long long)rest, neg, (long long)v, (long long)w);
+                    }
+                }
+            }
+        }
+    }
+}
+
 int main(void)
 {
     wide_arith();
     wide_edges();
     wide_exact();
+    wide_to_q_rounding_bits();
     return osf_test_end("test_fixed_wide");
 }
