@@ -8,9 +8,10 @@
  * accepted by the others; R_m flags with an extrapolation bound beyond Q26; the Z guard at
  * the one-member-open corner (Eq. 10 with R_m / N) refusing a cluster whose every-member-open
  * corners pass, and accepting it as a single member; the Z guard exactly at both of its
- * closed bounds and one ulp beyond, and the fixed kind's R_m bound at 10 exactly; the image
- * CRC-32 (by 4-bit table lookups) against its catalogue check value and the host's bitwise
- * CRC.
+ * closed bounds and one ulp beyond (and at the fixed kind's Q26 rounding of 1.2), the fixed
+ * kind's R_m bound at 10 exactly, its H n_fill C_z and C_z-term bounds exactly at 64 and 16
+ * and one ulp beyond; the image CRC-32 (by 4-bit table lookups) against its catalogue check
+ * value and the host's bitwise CRC.
  */
 #include <math.h>
 #include <stdint.h>
@@ -403,7 +404,11 @@ static void z_guard_one_member_open(void)
  * (cos 0, so Z_high = k_zr rho_max), S = 16 (S^1.5 = 64), H n_fill = 8, m = 2048 kg (1/m =
  * 2^-11), g = 8, v_i_min = 32 m/s. Z_high: C_z = 4 x 1.2 gives k_zr rho_max = 1.2 in the
  * kind's own type (the bound itself); Z_low: C_z = 4 (k_zr = 1), rho_min = 1/8 and D_ref =
- * 34 give 1/8 - 64 x 34 / 1024 = -2. The fixed kind's R_m at rho_max bound (OSF_LIM_R_M_MAX,
+ * 34 give 1/8 - 64 x 34 / 1024 = -2. The fixed kind decides Z_high against 1.2 rounded to
+ * its Q26, 80530637 / 2^26 (osf_fixed.h): C_z = 4 x that bound is accepted by it and one
+ * binary64 ulp more refused, while the double kind refuses both (above 1.2) and the float
+ * kind accepts both (C_z rounds to the binary32 4.8f, as for 1.2). The fixed kind's R_m at
+ * rho_max bound (OSF_LIM_R_M_MAX,
  * a fixed-only limit) at 10 exactly: 1/m = 5/32, S = 16, rho_max = 1.
  */
 static osfh_table edge_table(double c_z, double d_ref, double rho_min)
@@ -428,6 +433,9 @@ static void z_guard_edges(void)
 {
     const double over_f = (double)nextafterf(1.2f, 2.0f); /* the next binary32 above 1.2 */
     const double d_over_f = (double)nextafterf(34.0f, 35.0f);
+    /* the fixed kind's bound: 1.2 in Q26, round(1.2 x 2^26) = round(80530636.8) = 80530637,
+       3.0e-9 above 1.2 (exact in binary64: 27 bits) */
+    const double z_max_q26 = 80530637.0 / 67108864.0;
     osfh_table t;
     osf_diag d;
     osf_status st;
@@ -440,6 +448,9 @@ static void z_guard_edges(void)
         {"Z_high = 1.2: the bound", 4.0 * 1.2, 7.0, 0.1, 0, 0, 0},
         {"Z_high one binary64 ulp above 1.2", nextafter(4.0 * 1.2, 5.0), 7.0, 0.1, 1, 0, 0},
         {"Z_high one binary32 ulp above 1.2", 4.0 * over_f, 7.0, 0.1, 1, 1, 1},
+        {"Z_high = 80530637 / 2^26: the fixed kind's bound", 4.0 * z_max_q26, 7.0, 0.1, 1, 0, 0},
+        {"Z_high one binary64 ulp above the fixed kind's bound", nextafter(4.0 * z_max_q26, 5.0),
+         7.0, 0.1, 1, 0, 1},
         {"Z_low = -2: the bound", 4.0, 34.0, 0.125, 0, 0, 0},
         {"Z_low one binary64 ulp of D_ref below -2", 4.0, nextafter(34.0, 35.0), 0.125, 1, 0, 1},
         {"Z_low one binary32 ulp of D_ref below -2", 4.0, d_over_f, 0.125, 1, 1, 1},
@@ -479,6 +490,81 @@ static void z_guard_edges(void)
 #endif
 }
 
+/*
+ * The fixed kind's own bounds on its kernel constants (range table, docs/numeric-kinds.md),
+ * decided exactly on the image's binary64 values: accepted at the bound itself, refused one
+ * binary64 ulp above it (by the fixed kind only: the real kinds have no such bound).
+ *   H n_fill C_z <= 64: H = 4, n_fill = 16 (H n_fill = 64, exact) and C_z = 1 give 64
+ *     exactly; C_z = 1 + 2^-52 gives 64 + 2^-46, refused as OSF_FIELD_HN. Z stays far
+ *     inside [-2, 1.2] (S = 10, 1e5 kg, V_i in [200, 300], D_ref = 10: |Z| < 0.2).
+ *   the C_z term of Z at rho_max, A = H n_fill C_z S^1.5 rho_max / m <= 16: H n_fill = 8,
+ *     C_z = 1, S = 16 (S^1.5 = 64), m = 32 kg (1/m = 2^-5), rho_max = 1 give 8 x 64 / 32 = 16
+ *     exactly; rho_max = 1 + 2^-52 gives 16 + 2^-48, refused as OSF_E_ENVELOPE_Z. Gravity
+ *     holds Z in range (Eq. 10): gamma_max = 0, g = 8, D_ref = 64, V_i in [16, 16.5], so
+ *     k_zg1 = 8 x 8 x 64 / 16^2 = 16 and, with rho_min = 15/16, Z_high = 16 - 16 (16/16.5)^2
+ *     = 0.955 and Z_low = 15 - 16 = -1.
+ */
+static void fixed_kernel_bounds_exact(void)
+{
+    osfh_table t;
+    osf_diag d;
+    osf_status st;
+    double z_hi, z_lo;
+    /* H n_fill C_z = 64 */
+    t = base;
+    t.total_mass = 1e5;
+    t.v_i_min = 200.0;
+    t.v_i_max = 300.0;
+    t.p[0].s = 10.0;
+    t.p[0].d_ref = 10.0;
+    t.p[0].h = 4.0;
+    t.p[0].n_fill = 16.0;
+    t.p[0].c_z = 1.0;
+    st = load_of(&t, &d);
+    OSF_CHECK(st == OSF_OK, "H n_fill C_z = 64 exactly: %s %s, want OSF_OK", osf_status_name(st),
+              osf_field_name(d.field));
+    t.p[0].c_z = nextafter(1.0, 2.0);
+    st = load_of(&t, &d);
+#if defined(OSF_NUMERIC_FIXED)
+    OSF_CHECK(st == OSF_E_FIELD_RANGE && d.field == OSF_FIELD_HN && d.profile == 0,
+              "fixed: H n_fill C_z = 64 + 2^-46 refused on hn: %s %s", osf_status_name(st),
+              osf_field_name(d.field));
+#else
+    OSF_CHECK(st == OSF_OK, "H n_fill C_z = 64 + 2^-46 accepted: %s %s", osf_status_name(st),
+              osf_field_name(d.field));
+#endif
+    /* A = k_zr rho_max = 16 */
+    t = base;
+    t.total_mass = 32.0;
+    t.g = 8.0;
+    t.v_i_min = 16.0;
+    t.v_i_max = 16.5;
+    t.rho_min = 0.9375;
+    t.rho_max = 1.0;
+    t.gamma_max = 0.0;
+    t.p[0].s = 16.0;
+    t.p[0].d_ref = 64.0;
+    t.p[0].h = 0.5;
+    t.p[0].n_fill = 16.0;
+    t.p[0].c_z = 1.0;
+    z_hi = 16.0 - 16.0 * (16.0 / 16.5) * (16.0 / 16.5);
+    z_lo = 15.0 - 16.0;
+    OSF_CHECK(z_hi < 1.0 && z_lo > -1.5, "the case as designed: Z in [%.4g, %.4g]", z_lo, z_hi);
+    st = load_of(&t, &d);
+    OSF_CHECK(st == OSF_OK, "C_z term of Z = 16 exactly: %s %s, want OSF_OK", osf_status_name(st),
+              osf_field_name(d.field));
+    t.rho_max = nextafter(1.0, 2.0);
+    st = load_of(&t, &d);
+#if defined(OSF_NUMERIC_FIXED)
+    OSF_CHECK(st == OSF_E_ENVELOPE_Z && d.profile == 0,
+              "fixed: C_z term of Z = 16 + 2^-48 refused: %s (profile %d)", osf_status_name(st),
+              (int)d.profile);
+#else
+    OSF_CHECK(st == OSF_OK, "C_z term of Z = 16 + 2^-48 accepted: %s %s", osf_status_name(st),
+              osf_field_name(d.field));
+#endif
+}
+
 /* The image's CRC-32 (docs/table-format.md): the catalogue check value of CRC-32/ISO-HDLC
  * (0xCBF43926 for the ASCII bytes "123456789"), the empty input, and every length up to 300
  * bytes of pseudo-random data against the host encoder's bitwise CRC (lib/osfh_bytes.h),
@@ -512,6 +598,7 @@ int main(void)
     rho_max_power_of_two();
     z_guard_one_member_open();
     z_guard_edges();
+    fixed_kernel_bounds_exact();
     limit_edges();
     return osf_test_end("test_load_limits");
 }
