@@ -92,6 +92,16 @@ static const uint64_t cos_mag[5] = {
     (uint64_t)OSF_FX_COS_C4, (uint64_t)-OSF_FX_COS_C3, (uint64_t)OSF_FX_COS_C2,
     (uint64_t)-OSF_FX_COS_C1, (uint64_t)OSF_FX_COS_C0};
 
+/* Scaling and overflow: round(v / 2^n), ties up, for n in [1, 63] and a result below 2^32
+ * (the caller's), in 32-bit halves: the quotient's low word plus the bit below it. Formed
+ * from narrowed words, so the compiler keeps the result one word wide (rounded as a 64-bit
+ * value and then narrowed, it widened it again in the products that use it). */
+static inline uint32_t rnd_word(uint64_t v, uint32_t n)
+{
+    uint32_t n1 = n - 1u;
+    return (uint32_t)(v >> n) + ((uint32_t)(v >> n1) & 1u);
+}
+
 /*
  * Cosine: the polynomial of osf_internal.h (OSF_COS_C0..C5 rounded to Q60), Horner in
  * t = x^2. Scaling and overflow: x <= pi/2 in Q30, x^2 exact in Q60 (< 2.47 x 2^60), t
@@ -108,14 +118,14 @@ static const uint64_t cos_mag[5] = {
 int32_t osf__fx_cos_q30(int32_t x_q30)
 {
     int32_t x = (x_q30 > 0) ? x_q30 : 0;
-    int64_t x2;   /* Q60 */
+    uint64_t x2;  /* Q60 */
     uint32_t t;   /* Q29 */
     int64_t m;    /* Q60, |p_k| while k >= 1, then p0 */
     int64_t c;    /* Q30 */
     uint32_t k;
     x = (x < OSF_FX_HALF_PI_Q30) ? x : OSF_FX_HALF_PI_Q30;
-    x2 = (int64_t)x * (int64_t)x;
-    t = (uint32_t)osf__fx_rnd(x2, 2 * OSF_FXQ_UNIT - OSF_FXQ_T);
+    x2 = (uint64_t)(uint32_t)x * (uint32_t)x;
+    t = rnd_word(x2, 2 * OSF_FXQ_UNIT - OSF_FXQ_T);
     m = -OSF_FX_COS_C5;
     for (k = 0u; k < 5u; k++) {
         m = (int64_t)cos_mag[k] - (int64_t)osf__fx_mulu32((uint64_t)m, t, OSF_FXQ_T);
