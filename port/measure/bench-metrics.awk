@@ -72,21 +72,16 @@ END {
     }
     # osf_predict on the 32-profile table, one call per input after the two verify calls
     if (p32 != "" && (ncalls + 3) in cnt) {
-        w32 = 0
+        w32 = c32 = w32c = 0
         for (i = 0; i < ninputs; i++) {
             a = ncalls + 3 + i
-            if (!(a in cnt)) { print "bench-metrics.awk: " k ": trace counts of the 32-profile calls incomplete" > "/dev/stderr"; exit 1 }
+            if (!(a in cnt) || (havecyc && !(a in cyc))) { print "bench-metrics.awk: " k ": counts of the 32-profile calls incomplete" > "/dev/stderr"; exit 1 }
             if (cnt[a] > w32) w32 = cnt[a]
+            if (havecyc && cyc[a] > c32) c32 = cyc[a]
+            if (havecyc && wsc[a] > w32c) w32c = wsc[a]
         }
         print k ".insns_per_call_" p32 " " w32
         if (havecyc) {
-            c32 = w32c = 0
-            for (i = 0; i < ninputs; i++) {
-                a = ncalls + 3 + i
-                if (!(a in cyc)) { print "bench-metrics.awk: " k ": cycle estimates of the 32-profile calls incomplete" > "/dev/stderr"; exit 1 }
-                if (cyc[a] > c32) c32 = cyc[a]
-                if (wsc[a] > w32c) w32c = wsc[a]
-            }
             print k ".cycles_per_call_" p32 "_est " c32
             print k ".cycles_per_call_" p32 "_per_wait_state " w32c
         }
